@@ -1,0 +1,59 @@
+# bcisim: deterministic discrete-event testbed for hybrid BCIs driving robot arms.
+# One library target per folder (see ../shared/DESIGN.md, "Layout"); arrows point down only:
+# cli -> run -> {scenario, models/*, eeg_synth} -> kernel.
+cmake_minimum_required(VERSION 3.25)
+project(bcisim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BCISIM_BUILD_TESTS "Build the GoogleTest suite and oracle tests" ON)
+option(BCISIM_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+
+# Determinism (DESIGN.md, "Randomness and reproducibility"): no fused multiply-add contraction,
+# never -ffast-math, Eigen single-threaded.
+add_compile_options(-ffp-contract=off)
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
+
+# Warnings apply to our own targets only (not to third-party headers, included as SYSTEM).
+set(BCISIM_WARNINGS -Wall -Wextra -Wpedantic)
+
+# ---- Dependencies: Debian packages only (scripts/setup installs them) -------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+if(BCISIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(BCISIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Helper: declare a project library with our warnings and the repository root as include root,
+# so that every include names its folder ("engine/kernel/time.hpp").
+function(bcisim_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${BCISIM_WARNINGS})
+endfunction()
+
+add_subdirectory(engine/kernel)
+add_subdirectory(engine/scenario)
+add_subdirectory(models/plant)
+add_subdirectory(engine/run)
+add_subdirectory(engine/cli)
+
+if(BCISIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

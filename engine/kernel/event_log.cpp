@@ -1,0 +1,68 @@
+#include "engine/kernel/event_log.hpp"
+
+#include <charconv>
+
+#include "engine/kernel/json_text.hpp"
+
+namespace bcisim::kernel {
+
+const FieldValue* EventRecord::field(std::string_view key) const {
+  for (const auto& f : fields) {
+    if (f.key == key) return &f.value;
+  }
+  return nullptr;
+}
+
+void EventLog::record(Time time, std::string_view source, std::string_view kind, std::vector<Field> fields) {
+  records_.push_back(EventRecord{time, std::string(source), std::string(kind), std::move(fields)});
+}
+
+std::vector<const EventRecord*> EventLog::select(std::string_view kind, std::string_view source) const {
+  std::vector<const EventRecord*> out;
+  for (const auto& r : records_) {
+    if (r.kind == kind && (source.empty() || r.source == source)) out.push_back(&r);
+  }
+  return out;
+}
+
+std::string EventLog::to_json_line(const EventRecord& r) {
+  std::string line;
+  line.reserve(96);
+  line += "{\"t_ns\":";
+  char buf[24];
+  const auto res = std::to_chars(buf, buf + sizeof buf, r.time.ns());
+  line.append(buf, res.ptr);
+  line += ",\"source\":";
+  append_json_string(line, r.source);
+  line += ",\"kind\":";
+  append_json_string(line, r.kind);
+  for (const auto& f : r.fields) {
+    line.push_back(',');
+    append_json_string(line, f.key);
+    line.push_back(':');
+    std::visit(
+        [&line](const auto& v) {
+          using V = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<V, std::string>) {
+            append_json_string(line, v);
+          } else if constexpr (std::is_same_v<V, bool>) {
+            line += v ? "true" : "false";
+          } else if constexpr (std::is_same_v<V, double>) {
+            append_json_number(line, v);
+          } else {
+            char ibuf[24];
+            const auto ir = std::to_chars(ibuf, ibuf + sizeof ibuf, v);
+            line.append(ibuf, ir.ptr);
+          }
+        },
+        f.value);
+  }
+  line.push_back('}');
+  return line;
+}
+
+void EventLog::write_jsonl(std::ostream& out) const {
+  for (const auto& r : records_) out << to_json_line(r) << '\n';
+}
+
+}  // namespace bcisim::kernel

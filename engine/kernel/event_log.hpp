@@ -1,0 +1,60 @@
+#pragma once
+// The event log (DESIGN.md, "The kernel"): every discrete happening of a run (stimulus on/off, ERP
+// emitted, crossing, detection, reversal, stop, ...) is one record (time, source, kind, fields),
+// written as one JSON object per line to events.jsonl. Metrics are computed from the log and the
+// traces, not by the components themselves, so the log is the run's ground truth.
+//
+// Line format (keys in this order; field keys follow in the order they were given):
+//   {"t_ns":100000000,"source":"stimulus","kind":"voltage_step","voltage_v":1}
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "engine/kernel/time.hpp"
+
+namespace bcisim::kernel {
+
+using FieldValue = std::variant<std::int64_t, double, std::string, bool>;
+
+struct Field {
+  std::string key;
+  FieldValue value;
+  Field(std::string k, double v) : key(std::move(k)), value(v) {}
+  Field(std::string k, std::int64_t v) : key(std::move(k)), value(v) {}
+  Field(std::string k, int v) : key(std::move(k)), value(std::int64_t{v}) {}
+  Field(std::string k, bool v) : key(std::move(k)), value(v) {}
+  Field(std::string k, std::string v) : key(std::move(k)), value(std::move(v)) {}
+  Field(std::string k, const char* v) : key(std::move(k)), value(std::string(v)) {}
+};
+
+struct EventRecord {
+  Time time;
+  std::string source;
+  std::string kind;
+  std::vector<Field> fields;
+
+  // Value of a field, or nullptr.
+  const FieldValue* field(std::string_view key) const;
+};
+
+class EventLog {
+ public:
+  void record(Time time, std::string_view source, std::string_view kind, std::vector<Field> fields = {});
+  const std::vector<EventRecord>& records() const { return records_; }
+  std::size_t size() const { return records_.size(); }
+
+  // Records of one kind (and optionally one source), in log order.
+  std::vector<const EventRecord*> select(std::string_view kind, std::string_view source = {}) const;
+
+  // One JSON object per line, in the order the events were recorded.
+  void write_jsonl(std::ostream& out) const;
+  static std::string to_json_line(const EventRecord& r);
+
+ private:
+  std::vector<EventRecord> records_;
+};
+
+}  // namespace bcisim::kernel

@@ -1,0 +1,23 @@
+# Tests mirror the source folders. Each sub-folder declares its own test executables with
+# bcisim_test(); oracle tests (tests/oracle) run /usr/bin/python3 with Debian's scientific stack.
+include(GoogleTest)
+
+function(bcisim_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_compile_options(${name} PRIVATE ${BCISIM_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    BCISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BCISIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(kernel)
+add_subdirectory(scenario)
+add_subdirectory(plant)
+add_subdirectory(run)
+add_subdirectory(oracle)
+if(BCISIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
