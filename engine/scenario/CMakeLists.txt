@@ -1,0 +1,17 @@
+# Scenario files: YAML -> typed, validated configuration with defaults; errors with file:line:col.
+# Depends on yaml-cpp only (DESIGN.md, "Layout").
+bcisim_library(bcisim_scenario
+  origin.cpp
+  scenario_error.cpp
+  tree.cpp
+  merge.cpp
+  document_loader.cpp
+  overrides.cpp
+  suggestion.cpp
+  number_format.cpp
+  expectation.cpp
+  reader.cpp
+  writer.cpp
+  documenter.cpp
+  scenario.cpp)
+target_link_libraries(bcisim_scenario PUBLIC yaml-cpp)

@@ -1,0 +1,50 @@
+#pragma once
+// The scenario: one run of one experiment. Adding a section = one struct with its visit_fields
+// (its own header) + one member and one line in visit_fields(V&, Scenario&) below.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "engine/scenario/analysis_config.hpp"
+#include "engine/scenario/plant_config.hpp"
+#include "engine/scenario/schema.hpp"
+#include "engine/scenario/step_response_config.hpp"
+
+namespace bcisim::scenario {
+
+enum class Experiment { kPlantStep };
+
+inline constexpr std::array<EnumChoice<Experiment>, 1> kExperimentChoices{{
+    {Experiment::kPlantStep, "plant_step",
+     "the motor alone: voltage step response, plus the linear analysis of Section IV"},
+}};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 1;
+  Experiment experiment = Experiment::kPlantStep;
+  PlantConfig plant;
+  StepResponseConfig step_response;
+  AnalysisConfig analysis;
+
+  bool operator==(const Scenario&) const = default;
+};
+
+template <class V>
+void visit_fields(V& v, Scenario& c) {
+  v.string("name", c.name, {.required = true, .doc = "Name of the scenario, used in result files"});
+  v.string("description", c.description, {.doc = "Free text"});
+  v.integer("seed", c.seed,
+            {.doc = "The one seed of the run; every random stream is derived from it"});
+  v.enumeration("experiment", c.experiment,
+                {.choices = kExperimentChoices, .required = true, .doc = "What the run does"});
+  v.section("plant", c.plant, {.doc = "The motor model and its integration."});
+  v.section("step_response", c.step_response,
+            {.doc = "The `plant_step` experiment: a voltage step applied to the motor at rest."});
+  v.section("analysis", c.analysis,
+            {.doc = "Linear analysis of the Section IV loop (Rakshit 2020, eq. (11)-(20))."});
+}
+
+}  // namespace bcisim::scenario

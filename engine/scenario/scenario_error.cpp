@@ -1,0 +1,35 @@
+#include "engine/scenario/scenario_error.hpp"
+
+#include <utility>
+
+namespace bcisim::scenario {
+
+namespace {
+
+std::string compose(const Origin& origin, const std::string& key_path, const std::string& message) {
+  std::string text = to_string(origin) + ": ";
+  if (!key_path.empty()) text += key_path + ": ";
+  return text + message;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(Origin origin, std::string key_path, std::string expected,
+                             std::string found)
+    : ScenarioError(Parts{std::move(origin), std::move(key_path), expected, found,
+                          "expected " + expected + ", got " + found}) {}
+
+ScenarioError ScenarioError::with_message(Origin origin, std::string key_path,
+                                          std::string message) {
+  return ScenarioError(Parts{std::move(origin), std::move(key_path), {}, {}, std::move(message)});
+}
+
+ScenarioError::ScenarioError(Parts parts)
+    : std::runtime_error(compose(parts.origin, parts.key_path, parts.message)),
+      origin_(std::move(parts.origin)),
+      key_path_(std::move(parts.key_path)),
+      expected_(std::move(parts.expected)),
+      found_(std::move(parts.found)),
+      message_(std::move(parts.message)) {}
+
+}  // namespace bcisim::scenario

@@ -1,0 +1,45 @@
+#pragma once
+// The one error type of scenario loading. The CLI prints what() (a single line) and exits 2.
+
+#include <stdexcept>
+#include <string>
+
+#include "engine/scenario/origin.hpp"
+
+namespace bcisim::scenario {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  // what() = "file:line:col: key.path: expected <expected>, got <found>".
+  ScenarioError(Origin origin, std::string key_path, std::string expected, std::string found);
+
+  // For errors that are not a type/range mismatch (unknown key, duplicate key, cycle, malformed
+  // YAML): what() = "file:line:col: key.path: <message>" (the key path is left out when empty).
+  static ScenarioError with_message(Origin origin, std::string key_path, std::string message);
+
+  const Origin& origin() const { return origin_; }
+  const std::string& key_path() const { return key_path_; }
+  // Empty for errors made with with_message().
+  const std::string& expected() const { return expected_; }
+  const std::string& found() const { return found_; }
+  // The part after the key path.
+  const std::string& message() const { return message_; }
+
+ private:
+  struct Parts {
+    Origin origin;
+    std::string key_path;
+    std::string expected;
+    std::string found;
+    std::string message;
+  };
+  explicit ScenarioError(Parts parts);
+
+  Origin origin_;
+  std::string key_path_;
+  std::string expected_;
+  std::string found_;
+  std::string message_;
+};
+
+}  // namespace bcisim::scenario

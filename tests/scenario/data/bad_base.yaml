@@ -1,0 +1,4 @@
+name: bad_base
+experiment: plant_step
+analysis:
+  lambda: -1

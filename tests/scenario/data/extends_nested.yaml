@@ -1,0 +1,4 @@
+name: t
+experiment: plant_step
+plant:
+  extends: base.yaml

@@ -1,0 +1,3 @@
+# Relative to this file's folder, not the working folder.
+extends: ../variant.yaml
+seed: 9

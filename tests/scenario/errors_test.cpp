@@ -1,0 +1,221 @@
+// Every kind of bad input gives one line "file:line:col: key.path: ..." (DESIGN.md, "Programs and
+// files"); each test checks the whole message, so the location is pinned down exactly.
+
+#include <gtest/gtest.h>
+
+#include "engine/scenario/scenario.hpp"
+#include "tests/scenario/test_support.hpp"
+
+namespace bcisim::scenario {
+namespace {
+
+using testing::error_of;
+using testing::kMinimal;
+using testing::ScratchDir;
+
+class ErrorsTest : public ::testing::Test {
+ protected:
+  ErrorsTest() : file_((scratch_.path() / "s.yaml").generic_string()) {}
+  // Writes `text` as the scenario file and loads it; returns the error message.
+  std::string load_error(std::string_view text) {
+    scratch_.write("s.yaml", text);
+    return error_of([&] { load_scenario(file_); });
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  ScratchDir scratch_;
+  std::string file_;
+};
+
+TEST_F(ErrorsTest, ValidMinimalFileLoads) {
+  EXPECT_EQ(load_error(kMinimal), "no error");
+}
+
+TEST_F(ErrorsTest, UnknownKeySuggestsTheClosestAllowedKey) {
+  const std::string message = load_error(
+      "name: t\n"
+      "experiment: plant_step\n"
+      "plant:\n"
+      "  motr:\n"
+      "    torque_constant: 1\n");
+  EXPECT_EQ(message, file() + ":4:3: plant.motr: unknown key 'motr' (did you mean 'motor'?)");
+}
+
+TEST_F(ErrorsTest, UnknownKeyFarFromEveryKeyListsTheAllowedKeys) {
+  const std::string message = load_error(std::string(kMinimal) + "zzzzqqq: 1\n");
+  EXPECT_EQ(message, file() +
+                         ":3:1: zzzzqqq: unknown key 'zzzzqqq'; allowed here: name, description, "
+                         "seed, experiment, plant, step_response, analysis");
+}
+
+TEST_F(ErrorsTest, MisspeltRequiredKeyIsReportedAsUnknownNotMissing) {
+  const std::string message = load_error("name: t\nexperment: plant_step\n");
+  EXPECT_EQ(message,
+            file() + ":2:1: experment: unknown key 'experment' (did you mean 'experiment'?)");
+}
+
+TEST_F(ErrorsTest, StringWhereANumberIsExpected) {
+  const std::string message = load_error(std::string(kMinimal) +
+                                         "plant:\n"
+                                         "  motor:\n"
+                                         "    armature_resistance: fast\n");
+  EXPECT_EQ(message, file() +
+                         ":5:26: plant.motor.armature_resistance: expected a number > 0 (ohm), "
+                         "got fast");
+}
+
+TEST_F(ErrorsTest, QuotedNumberIsAStringNotANumber) {
+  const std::string message = load_error(std::string(kMinimal) + "analysis:\n  lambda: \"0.5\"\n");
+  EXPECT_EQ(message,
+            file() + ":4:11: analysis.lambda: expected a number > 0 (1/s), got \"0.5\"");
+}
+
+TEST_F(ErrorsTest, MappingWhereAScalarIsExpected) {
+  const std::string message = load_error(std::string(kMinimal) + "seed: {a: 1}\n");
+  EXPECT_EQ(message, file() + ":3:7: seed: expected an integer >= 0, got a mapping");
+}
+
+TEST_F(ErrorsTest, ListWhereAStringIsExpected) {
+  const std::string message = load_error("name: [a, b]\nexperiment: plant_step\n");
+  EXPECT_EQ(message, file() + ":1:7: name: expected a string, got a list");
+}
+
+TEST_F(ErrorsTest, ScalarWhereASectionIsExpected) {
+  const std::string message = load_error(std::string(kMinimal) + "plant: 3\n");
+  EXPECT_EQ(message,
+            file() + ":3:8: plant: expected a mapping (a section of keys), got 3");
+}
+
+TEST_F(ErrorsTest, EmptyValueIsReportedAtItsKey) {
+  const std::string message = load_error(std::string(kMinimal) + "analysis:\n  lambda:\n");
+  EXPECT_EQ(message,
+            file() + ":4:3: analysis.lambda: expected a number > 0 (1/s), got nothing (null)");
+}
+
+TEST_F(ErrorsTest, NotABoolean) {
+  const std::string message =
+      load_error(std::string(kMinimal) + "step_response:\n  trace: yes\n");
+  EXPECT_EQ(message, file() +
+                         ":4:10: step_response.trace: expected a boolean (true or false), got yes");
+}
+
+TEST_F(ErrorsTest, NumberOutOfRange) {
+  const std::string message = load_error(std::string(kMinimal) +
+                                         "plant:\n"
+                                         "  motor:\n"
+                                         "    armature_resistance: -1.2\n");
+  EXPECT_EQ(message, file() +
+                         ":5:26: plant.motor.armature_resistance: expected a number > 0 (ohm), "
+                         "got -1.2");
+}
+
+TEST_F(ErrorsTest, NumberOutsideAClosedInterval) {
+  const std::string message = load_error(std::string(kMinimal) +
+                                         "plant:\n"
+                                         "  solver:\n"
+                                         "    relative_tolerance: 0.1\n");
+  EXPECT_EQ(message, file() +
+                         ":5:25: plant.solver.relative_tolerance: expected a number in (0, 0.01], "
+                         "got 0.1");
+}
+
+TEST_F(ErrorsTest, InfinityIsNotAcceptedAsANumber) {
+  const std::string message =
+      load_error(std::string(kMinimal) + "analysis:\n  step_duration: .inf\n");
+  EXPECT_EQ(message, file() +
+                         ":4:18: analysis.step_duration: expected a number in (0, 100000] (s), "
+                         "got .inf");
+}
+
+TEST_F(ErrorsTest, IntegerOutOfRangeAndNotIntegral) {
+  EXPECT_EQ(load_error(std::string(kMinimal) + "analysis:\n  root_locus:\n    points: 1\n"),
+            file() + ":5:13: analysis.root_locus.points: expected an integer in [2, 1000000], "
+                     "got 1");
+  EXPECT_EQ(load_error(std::string(kMinimal) + "analysis:\n  root_locus:\n    points: 2.5\n"),
+            file() + ":5:13: analysis.root_locus.points: expected an integer in [2, 1000000], "
+                     "got 2.5");
+}
+
+TEST_F(ErrorsTest, NegativeSeed) {
+  EXPECT_EQ(load_error(std::string(kMinimal) + "seed: -1\n"),
+            file() + ":3:7: seed: expected an integer >= 0, got -1");
+}
+
+TEST_F(ErrorsTest, EnumValueNotInTheList) {
+  const std::string message = load_error("name: t\nexperiment: closed_loop\n");
+  EXPECT_EQ(message, file() + ":2:13: experiment: expected one of plant_step, got closed_loop");
+}
+
+TEST_F(ErrorsTest, MissingRequiredKey) {
+  EXPECT_EQ(load_error("experiment: plant_step\n"),
+            file() + ":1:1: name: missing required key 'name' (expected a string)");
+  EXPECT_EQ(load_error("name: t\n"),
+            file() + ":1:1: experiment: missing required key 'experiment' (expected one of "
+                     "plant_step)");
+}
+
+TEST_F(ErrorsTest, DuplicateKeyReportsTheSecondAndNamesTheFirst) {
+  EXPECT_EQ(load_error("name: a\nexperiment: plant_step\nname: b\n"),
+            file() + ":3:1: name: duplicate key 'name' (first defined at line 1)");
+  EXPECT_EQ(load_error(std::string(kMinimal) +
+                       "plant:\n"
+                       "  motor:\n"
+                       "    torque_constant: 0.05\n"
+                       "    rotor_inertia: 1e-3\n"
+                       "    torque_constant: 0.07\n"),
+            file() + ":7:5: plant.motor.torque_constant: duplicate key 'torque_constant' (first "
+                     "defined at line 5)");
+}
+
+TEST_F(ErrorsTest, MalformedYamlUsesTheParserMark) {
+  EXPECT_EQ(load_error("name: t\nexperiment: plant_step\nplant: [1, 2\n"),
+            file() + ":4:1: malformed YAML: end of sequence flow not found");
+  EXPECT_EQ(load_error("name: t\n  bad indent: 1\n"),
+            file() + ":2:13: malformed YAML: illegal map value");
+}
+
+TEST_F(ErrorsTest, EmptyFile) {
+  EXPECT_EQ(load_error(""),
+            file() + ":1:1: expected a mapping of scenario keys at the top level, got an empty "
+                     "document");
+  EXPECT_EQ(load_error("# only a comment\n"),
+            file() + ":1:1: expected a mapping of scenario keys at the top level, got an empty "
+                     "document");
+}
+
+TEST_F(ErrorsTest, TopLevelNotAMapping) {
+  EXPECT_EQ(load_error("- 1\n- 2\n"),
+            file() + ":1:1: expected a mapping of scenario keys at the top level, got a list");
+  EXPECT_EQ(load_error("just text\n"),
+            file() + ":1:1: expected a mapping of scenario keys at the top level, got just text");
+}
+
+TEST_F(ErrorsTest, MoreThanOneDocument) {
+  EXPECT_EQ(load_error(std::string(kMinimal) + "---\nname: u\n"),
+            file() + ":4:1: expected a single YAML document, got 2 documents");
+}
+
+TEST_F(ErrorsTest, MissingScenarioFile) {
+  ScratchDir scratch;
+  const std::string missing = (scratch.path() / "nope.yaml").generic_string();
+  EXPECT_EQ(error_of([&] { load_scenario(missing); }),
+            missing + ": expected a readable scenario file, got no such file");
+}
+
+TEST_F(ErrorsTest, ErrorCarriesItsParts) {
+  ScratchDir scratch;
+  const auto path = scratch.write("p.yaml", std::string(kMinimal) + "analysis:\n  gain: 0\n");
+  try {
+    load_scenario(path);
+    FAIL() << "no error";
+  } catch (const ScenarioError& error) {
+    EXPECT_EQ(error.origin(), (Origin{path.generic_string(), 4, 9}));
+    EXPECT_EQ(error.key_path(), "analysis.gain");
+    EXPECT_EQ(error.expected(), "a number > 0");
+    EXPECT_EQ(error.found(), "0");
+  }
+}
+
+}  // namespace
+}  // namespace bcisim::scenario

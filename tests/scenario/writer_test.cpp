@@ -1,0 +1,118 @@
+// The resolved YAML: every key, schema order, byte-deterministic, and it reads back equal.
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "engine/scenario/number_format.hpp"
+#include "engine/scenario/scenario.hpp"
+#include "engine/scenario/writer.hpp"
+#include "tests/scenario/test_support.hpp"
+
+namespace bcisim::scenario {
+namespace {
+
+using testing::kMinimal;
+using testing::ScratchDir;
+
+Scenario reload(const ScratchDir& scratch, const std::string& text) {
+  return load_scenario(scratch.write("resolved.yaml", text));
+}
+
+TEST(ResolvedYaml, DefaultsAreWrittenInSchemaOrder) {
+  Scenario scenario;
+  scenario.name = "t";
+  EXPECT_EQ(resolved_yaml(scenario),
+            "# Resolved scenario: every key, defaults filled in (bcisim).\n"
+            "name: \"t\"\n"
+            "description: \"\"\n"
+            "seed: 1\n"
+            "experiment: plant_step\n"
+            "plant:\n"
+            "  motor:\n"
+            "    torque_constant: 0.06  # N*m/A\n"
+            "    back_emf_constant: 0.06  # V*s/rad\n"
+            "    armature_resistance: 1.2  # ohm\n"
+            "    armature_inductance: 0.02  # H\n"
+            "    rotor_inertia: 0.00062  # kg*m^2\n"
+            "    viscous_friction: 0.0001  # N*m*s/rad\n"
+            "  solver:\n"
+            "    relative_tolerance: 1.0e-10\n"
+            "    absolute_tolerance: 1.0e-12\n"
+            "    max_internal_steps: 100000\n"
+            "  communication_step: 0.001  # s\n"
+            "step_response:\n"
+            "  voltage: 1  # V\n"
+            "  duration: 3  # s\n"
+            "  start_time: 0.1  # s\n"
+            "  trace_every: 0.01  # s\n"
+            "  trace: false\n"
+            "analysis:\n"
+            "  lambda: 0.5  # 1/s\n"
+            "  delta_t: 1  # s\n"
+            "  gain: 1\n"
+            "  coefficients: exact\n"
+            "  root_locus:\n"
+            "    k_max: 10\n"
+            "    points: 500\n"
+            "  step_duration: 60  # s\n"
+            "  step_dt: 0.001  # s\n");
+}
+
+TEST(ResolvedYaml, MinimalFileRoundTrips) {
+  ScratchDir scratch;
+  const Scenario scenario = load_scenario(scratch.write("s.yaml", kMinimal));
+  const std::string text = resolved_yaml(scenario);
+  const Scenario again = reload(scratch, text);
+  EXPECT_EQ(again, scenario);
+  EXPECT_EQ(resolved_yaml(again), text);
+}
+
+TEST(ResolvedYaml, AwkwardValuesRoundTripExactly) {
+  Scenario scenario;
+  scenario.name = "quote \" backslash \\ colon: hash # tab\t newline\n bell\a unicode \xce\xbb";
+  scenario.description = "  leading and trailing spaces  ";
+  scenario.seed = std::numeric_limits<std::uint64_t>::max();
+  scenario.plant.motor.armature_resistance = 0.1 + 0.2;  // 0.30000000000000004
+  scenario.plant.motor.rotor_inertia = 1e-300;
+  scenario.plant.motor.viscous_friction = 0;
+  scenario.step_response.voltage = -1000;
+  scenario.step_response.trace = true;
+  scenario.analysis.lambda = std::numeric_limits<double>::denorm_min();
+  scenario.analysis.coefficients = Coefficients::kRoundedEq20;
+  scenario.analysis.root_locus.points = 1'000'000;
+  scenario.analysis.root_locus.k_max = 12345678.901234567;
+
+  ScratchDir scratch;
+  const std::string text = resolved_yaml(scenario);
+  EXPECT_NE(text.find("    armature_resistance: 0.30000000000000004  # ohm\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("seed: 18446744073709551615\n"), std::string::npos) << text;
+  const Scenario again = reload(scratch, text);
+  EXPECT_EQ(again, scenario);
+  EXPECT_EQ(again.name, scenario.name);
+  EXPECT_EQ(resolved_yaml(again), text);
+}
+
+TEST(FormatNumber, ShortestRoundTripReadableAndYaml11Compatible) {
+  EXPECT_EQ(format_number(1.0), "1");
+  EXPECT_EQ(format_number(-0.0), "-0");
+  EXPECT_EQ(format_number(0.0001), "0.0001");
+  EXPECT_EQ(format_number(6.2e-4), "0.00062");
+  EXPECT_EQ(format_number(100000.0), "100000");
+  EXPECT_EQ(format_number(6.2e-5), "6.2e-05");
+  EXPECT_EQ(format_number(1e-10), "1.0e-10");
+  EXPECT_EQ(format_number(1e20), "1.0e+20");
+  EXPECT_EQ(format_number(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(format_number(std::numeric_limits<double>::denorm_min()), "5.0e-324");
+  EXPECT_EQ(format_number(std::int64_t{-5}), "-5");
+  EXPECT_EQ(format_number(std::numeric_limits<std::uint64_t>::max()), "18446744073709551615");
+}
+
+TEST(QuoteYaml, EscapesWhatDoubleQuotedScalarsNeed) {
+  EXPECT_EQ(quote_yaml("plain"), "\"plain\"");
+  EXPECT_EQ(quote_yaml("a\"b\\c\nd\te\x01"), "\"a\\\"b\\\\c\\nd\\te\\x01\"");
+}
+
+}  // namespace
+}  // namespace bcisim::scenario
