@@ -1,0 +1,151 @@
+#include "engine/cli/commands.hpp"
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "engine/run/linear_analysis.hpp"
+#include "engine/run/run_scenario.hpp"
+#include "engine/scenario/scenario.hpp"
+#include "models/plant/root_locus_csv.hpp"
+
+namespace bcisim::cli {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string complex_text(std::complex<double> z) {
+  if (std::fabs(z.imag()) < 1e-12 * std::max(1.0, std::fabs(z.real()))) return fmt("%.6g", z.real());
+  return fmt("%.6g", z.real()) + (z.imag() < 0 ? " - " : " + ") + fmt("%.6g", std::fabs(z.imag())) + "j";
+}
+
+// Polynomial in descending powers of s, e.g. "1.24e-05 s^3 + 0.000746 s^2 + 0.00372 s".
+std::string polynomial_text(const plant::Polynomial& p) {
+  std::string out;
+  for (int i = static_cast<int>(p.size()) - 1; i >= 0; --i) {
+    const double c = p[i];
+    if (c == 0.0) continue;
+    if (!out.empty()) out += c < 0 ? " - " : " + ";
+    else if (c < 0) out += "-";
+    out += fmt("%.6g", std::fabs(c));
+    if (i >= 1) out += " s";
+    if (i >= 2) {
+      out += '^';
+      out += std::to_string(i);
+    }
+  }
+  return out.empty() ? "0" : out;
+}
+
+scenario::Coefficients parse_coefficients(const std::string& s) {
+  return s == "rounded_eq20" ? scenario::Coefficients::kRoundedEq20 : scenario::Coefficients::kExact;
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  scenario::Scenario sc;
+  try {
+    sc = scenario::load_scenario(args.scenario_file, args.set_overrides);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::filesystem::path out_dir = args.out_dir ? *args.out_dir : std::filesystem::path("results") / sc.name;
+  try {
+    const run::ExperimentOutput output = run::execute(sc);
+    run::write_output_directory(sc, output, out_dir);
+    std::cout << output.summary << "results in " << out_dir.string() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "bcisim: run failed: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
+int validate_command(const std::filesystem::path& file, const std::vector<std::string>& sets) {
+  try {
+    const scenario::Scenario sc = scenario::load_scenario(file, sets);
+    std::cout << file.string() << ": ok (scenario '" << sc.name << "')\n";
+    return kExitOk;
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+int schema_command() {
+  std::cout << scenario::schema_markdown();
+  return kExitOk;
+}
+
+int analyze_root_locus_command(const RootLocusArgs& a) {
+  run::LinearAnalysisInput in;
+  in.lambda_per_s = a.lambda_per_s;
+  in.delta_t_s = a.delta_t_s;
+  in.coefficients = parse_coefficients(a.coefficients);
+  const plant::TransferFunction ol = run::paper_open_loop(in);
+  const plant::StabilityMargin margin = plant::stability_margin_gain(ol, in.margin_search_k_max);
+
+  std::cout << "open loop G1(s)G2(s) = K (" << polynomial_text(ol.numerator()) << ") / (" << polynomial_text(ol.denominator())
+            << ")\n";
+  std::cout << "  lambda " << fmt("%g", a.lambda_per_s) << " 1/s, dT " << fmt("%g", a.delta_t_s) << " s, "
+            << (in.coefficients == scenario::Coefficients::kExact ? "Table I coefficients" : "eq. (20) coefficients as printed")
+            << "\n";
+  std::cout << "  open-loop poles:";
+  for (const auto& p : ol.poles()) std::cout << "  " << complex_text(p);
+  std::cout << "\n  open-loop zeros:";
+  for (const auto& z : ol.zeros()) std::cout << "  " << complex_text(z);
+  std::cout << "\n";
+  if (!margin.ok) {
+    std::cerr << "bcisim: stability margin not found: " << margin.error << "\n";
+    return kExitRunFailed;
+  }
+  std::cout << "stability margin: 0 < K < " << fmt("%.4f", margin.gain) << "   (paper, Section IV: 4.12)\n";
+  std::cout << "  imaginary-axis crossing at +-" << fmt("%.4f", margin.crossing_frequency_rad_s) << " rad/s; Routh-Hurwitz: "
+            << (margin.routh_stable_below ? "stable" : "UNSTABLE") << " at K*(1-1e-6), "
+            << (margin.routh_stable_above ? "STABLE" : "unstable") << " at K*(1+1e-6)\n";
+  if (a.csv_path) {
+    const auto locus = plant::root_locus(ol, plant::linear_gains(0.0, a.k_max, a.points));
+    if (const auto err = plant::write_root_locus_files(*a.csv_path, ol, locus, margin)) {
+      std::cerr << "bcisim: " << *err << "\n";
+      return kExitRunFailed;
+    }
+    std::cout << "root locus: " << *a.csv_path << " (" << a.points << " gains in [0, " << fmt("%g", a.k_max) << "]), "
+              << plant::root_locus_features_path(*a.csv_path) << "\n";
+  }
+  return kExitOk;
+}
+
+int analyze_step_command(const StepArgs& a) {
+  run::LinearAnalysisInput in;
+  in.lambda_per_s = a.lambda_per_s;
+  in.delta_t_s = a.delta_t_s;
+  in.coefficients = parse_coefficients(a.coefficients);
+  in.gain = a.gain;
+  in.step_duration_s = a.duration_s;
+  in.step_dt_s = a.dt_s;
+  const run::LinearAnalysisResult r = run::analyze_linear_loop(in);
+  std::cout << "linear closed loop K G1 G2 / (1 + K G1 G2), K " << fmt("%g", a.gain) << ", lambda " << fmt("%g", a.lambda_per_s)
+            << " 1/s, dT " << fmt("%g", a.delta_t_s) << " s, unit step over " << fmt("%g", a.duration_s) << " s\n";
+  if (!r.step.stable) {
+    std::cout << "  closed loop UNSTABLE (margin 0 < K < " << (r.margin.ok ? fmt("%.4f", r.margin.gain) : std::string("?")) << ")\n";
+    return kExitOk;
+  }
+  std::cout << "  peak overshoot     " << fmt("%.3f", r.step.peak_overshoot_pct) << " %  (peak " << fmt("%.5f", r.step.peak_value)
+            << " at " << fmt("%.4f", r.step.peak_time_s) << " s)\n";
+  std::cout << "  rise time 10-90 %  " << fmt("%.4f", r.step.rise_time_10_90_s) << " s\n";
+  std::cout << "  2 % settling time  " << (r.step.settled ? fmt("%.4f", r.step.settling_time_2pct_s) + " s" : std::string("not settled"))
+            << "\n";
+  std::cout << "  steady-state error " << fmt("%.3e", r.step.steady_state_error_pct) << " % (at t = " << fmt("%g", a.duration_s)
+            << " s)\n";
+  return kExitOk;
+}
+
+}  // namespace bcisim::cli

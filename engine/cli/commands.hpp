@@ -1,0 +1,44 @@
+#pragma once
+// The bcisim subcommands. Each returns the process exit code: 0 success, 1 the run failed,
+// 2 bad input (the message names file:line:col and the key).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bcisim::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRunFailed = 1;
+inline constexpr int kExitBadInput = 2;
+
+struct RunArgs {
+  std::filesystem::path scenario_file;
+  std::vector<std::string> set_overrides;
+  std::optional<std::filesystem::path> out_dir;  // default: results/<scenario name>
+};
+int run_command(const RunArgs& args);
+int validate_command(const std::filesystem::path& scenario_file, const std::vector<std::string>& set_overrides);
+int schema_command();
+
+struct RootLocusArgs {
+  double lambda_per_s = 0.5;
+  double delta_t_s = 1.0;
+  std::string coefficients = "exact";
+  double k_max = 10.0;
+  int points = 1001;
+  std::optional<std::string> csv_path;
+};
+int analyze_root_locus_command(const RootLocusArgs& args);
+
+struct StepArgs {
+  double gain = 1.0;
+  double lambda_per_s = 0.5;
+  double delta_t_s = 1.0;
+  std::string coefficients = "exact";
+  double duration_s = 60.0;
+  double dt_s = 1e-3;
+};
+int analyze_step_command(const StepArgs& args);
+
+}  // namespace bcisim::cli

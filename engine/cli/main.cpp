@@ -1,0 +1,65 @@
+// bcisim: the command-line front end (DESIGN.md, "Programs and files").
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "engine/cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace bcisim::cli;
+  CLI::App app{"bcisim: deterministic discrete-event testbed for hybrid BCIs driving robot arms"};
+  app.require_subcommand(1);
+
+  RunArgs run_args;
+  auto* run = app.add_subcommand("run", "Run a scenario file and write its output directory");
+  run->add_option("file", run_args.scenario_file, "Scenario file (YAML)")->required();
+  run->add_option("--set", run_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
+  run->add_option("--out", run_args.out_dir, "Output directory (default: results/<scenario name>)");
+
+  std::filesystem::path validate_file;
+  std::vector<std::string> validate_sets;
+  auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
+  validate->add_option("file", validate_file, "Scenario file (YAML)")->required();
+  validate->add_option("--set", validate_sets, "Override a key: --set key.path=value (repeatable)");
+
+  auto* schema = app.add_subcommand("schema", "Print every scenario key as markdown (scenarios/README.md)");
+
+  auto* analyze = app.add_subcommand("analyze", "Linear analysis of the Section IV loop (Rakshit 2020)");
+  analyze->require_subcommand(1);
+  RootLocusArgs rl;
+  auto* root_locus = analyze->add_subcommand("root-locus", "Stability margin on K of G1(s)G2(s) and its root locus");
+  root_locus->add_option("--lambda", rl.lambda_per_s, "Decay factor lambda, 1/s (eq. 11)")->check(CLI::PositiveNumber);
+  root_locus->add_option("--dt", rl.delta_t_s, "Delta T, s (eq. 14-17)")->check(CLI::PositiveNumber);
+  root_locus->add_option("--coefficients", rl.coefficients, "exact (Table I) or rounded_eq20 (eq. 20 as printed)")
+      ->check(CLI::IsMember({"exact", "rounded_eq20"}));
+  root_locus->add_option("--k-max", rl.k_max, "Largest gain of the written locus")->check(CLI::PositiveNumber);
+  root_locus->add_option("--points", rl.points, "Gains sampled in [0, k-max]")->check(CLI::Range(2, 1000000));
+  root_locus->add_option("--csv", rl.csv_path, "Write the locus (gain,branch,real,imag) and a .features.json sidecar");
+
+  StepArgs st;
+  auto* step = analyze->add_subcommand("step", "Step metrics of the linear closed loop K G1 G2 / (1 + K G1 G2)");
+  step->add_option("--K", st.gain, "Controller gain K = v0")->check(CLI::PositiveNumber)->required();
+  step->add_option("--lambda", st.lambda_per_s, "Decay factor lambda, 1/s")->check(CLI::PositiveNumber)->required();
+  step->add_option("--dt", st.delta_t_s, "Delta T, s")->check(CLI::PositiveNumber);
+  step->add_option("--coefficients", st.coefficients, "exact or rounded_eq20")->check(CLI::IsMember({"exact", "rounded_eq20"}));
+  step->add_option("--duration", st.duration_s, "Length of the response, s")->check(CLI::Range(1e-6, 1e5));
+  step->add_option("--sample", st.dt_s, "Sampling interval, s")->check(CLI::Range(1e-7, 1.0));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "bcisim: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  if (*run) return run_command(run_args);
+  if (*validate) return validate_command(validate_file, validate_sets);
+  if (*schema) return schema_command();
+  if (*root_locus) return analyze_root_locus_command(rl);
+  if (*step) return analyze_step_command(st);
+  return kExitBadInput;
+}

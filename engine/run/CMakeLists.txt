@@ -1,0 +1,9 @@
+# bcisim_run: assembles experiments from a scenario, computes metrics, writes the output directory.
+bcisim_library(bcisim_run
+  output_directory.cpp
+  sampled_metrics.cpp
+  linear_analysis.cpp
+  scenario_mapping.cpp
+  plant_step_experiment.cpp
+  run_scenario.cpp)
+target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_kernel nlohmann_json::nlohmann_json)

@@ -1,0 +1,32 @@
+#include "engine/run/run_scenario.hpp"
+
+#include <sstream>
+
+#include "engine/run/output_directory.hpp"
+#include "engine/run/plant_step_experiment.hpp"
+#include "engine/scenario/scenario.hpp"
+
+namespace bcisim::run {
+
+ExperimentOutput execute(const scenario::Scenario& sc) {
+  switch (sc.experiment) {
+    case scenario::Experiment::kPlantStep: return run_plant_step(sc);
+  }
+  throw std::logic_error("unhandled experiment");
+}
+
+void write_output_directory(const scenario::Scenario& sc, const ExperimentOutput& output, const std::filesystem::path& out_dir) {
+  OutputDirectory dir(out_dir);
+  dir.write_file("scenario.resolved.yaml", scenario::resolved_yaml(sc));
+  std::ostringstream events;
+  output.events.write_jsonl(events);
+  dir.write_file("events.jsonl", events.str());
+  dir.write_file("trials.csv", output.trials_csv);
+  if (output.trace_csv) dir.write_file("trace.csv", *output.trace_csv);
+  for (const auto& [name, bytes] : output.extra_files) dir.write_file(name, bytes);
+  // metrics.json last: its presence in the staging directory means every other file is there.
+  dir.write_file("metrics.json", output.metrics.dump(2) + "\n");
+  dir.commit();
+}
+
+}  // namespace bcisim::run

@@ -1,0 +1,36 @@
+#include "engine/run/scenario_mapping.hpp"
+
+namespace bcisim::run {
+
+plant::DcMotorParams to_motor_params(const scenario::MotorConfig& c) {
+  plant::DcMotorParams p;
+  p.torque_constant = c.torque_constant;
+  p.back_emf_constant = c.back_emf_constant;
+  p.armature_resistance = c.armature_resistance;
+  p.armature_inductance = c.armature_inductance;
+  p.rotor_inertia = c.rotor_inertia;
+  p.viscous_friction = c.viscous_friction;
+  return p;
+}
+
+plant::SolverOptions to_solver_options(const scenario::SolverConfig& c) {
+  plant::SolverOptions o;
+  o.relative_tolerance = c.relative_tolerance;
+  o.absolute_tolerance = c.absolute_tolerance;
+  o.max_internal_steps = static_cast<long>(c.max_internal_steps);
+  return o;
+}
+
+LinearAnalysisInput to_linear_analysis_input(const scenario::Scenario& s) {
+  LinearAnalysisInput in;
+  in.motor = to_motor_params(s.plant.motor);
+  in.lambda_per_s = s.analysis.lambda;
+  in.delta_t_s = s.analysis.delta_t;
+  in.coefficients = s.analysis.coefficients;
+  in.gain = s.analysis.gain;
+  in.step_duration_s = s.analysis.step_duration;
+  in.step_dt_s = s.analysis.step_dt;
+  return in;
+}
+
+}  // namespace bcisim::run
