@@ -1,0 +1,13 @@
+# Benchmarks (Google Benchmark). Speed is measured here, never asserted by a timed test.
+# Run them with: build/tests/bench/bench_kernel (and bench_plant, ...). ctest only runs each once
+# with a very short minimum time ("bench_smoke_*") to keep them compiling and working.
+function(bcisim_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_compile_options(${name} PRIVATE ${BCISIM_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark benchmark::benchmark_main)
+  add_test(NAME bench_smoke_${name} COMMAND ${name} --benchmark_min_time=0.001)
+endfunction()
+
+bcisim_bench(bench_kernel SOURCES bench_kernel.cpp LIBS bcisim_kernel)
+bcisim_bench(bench_plant SOURCES bench_plant.cpp LIBS bcisim_plant)
