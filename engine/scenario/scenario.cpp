@@ -2,13 +2,54 @@
 
 #include "engine/scenario/documenter.hpp"
 #include "engine/scenario/load_config.hpp"
+#include "engine/scenario/number_format.hpp"
 #include "engine/scenario/writer.hpp"
 
 namespace bcisim::scenario {
+namespace {
+
+// Where a key path's value came from; for a key left to its default, the nearest enclosing
+// section that the document has (at worst the document itself).
+Origin origin_of(const Tree& root, std::string_view key_path) {
+  const Tree* node = &root;
+  Origin origin = root.origin;
+  while (!key_path.empty()) {
+    const auto dot = key_path.find('.');
+    const std::string_view key = key_path.substr(0, dot);
+    const MapEntry* entry = node->kind == Tree::Kind::kMap ? node->find(key) : nullptr;
+    if (entry == nullptr) break;
+    node = &entry->value;
+    origin = node->origin;
+    key_path = dot == std::string_view::npos ? std::string_view{} : key_path.substr(dot + 1);
+  }
+  return origin;
+}
+
+// Constraints between keys, which the per-field ranges cannot express.
+void check_cross_fields(const Tree& tree, const Scenario& s) {
+  const auto& step = s.step_response;
+  if (!(step.start_time < step.duration)) {
+    throw ScenarioError(origin_of(tree, "step_response.start_time"), "step_response.start_time",
+                        "a time before step_response.duration (" + format_number(step.duration) + " s)",
+                        format_number(step.start_time));
+  }
+  if (step.trace_every < s.plant.communication_step) {
+    throw ScenarioError(origin_of(tree, "step_response.trace_every"), "step_response.trace_every",
+                        "at least plant.communication_step (" + format_number(s.plant.communication_step) +
+                            " s): the trace is sampled at communication points",
+                        format_number(step.trace_every));
+  }
+}
+
+}  // namespace
 
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& set_overrides) {
-  return load_config<Scenario>(file, set_overrides);
+  Tree tree = load_document(file);
+  apply_overrides(tree, set_overrides);
+  Scenario scenario = read_config<Scenario>(tree);
+  check_cross_fields(tree, scenario);
+  return scenario;
 }
 
 std::string resolved_yaml(const Scenario& scenario) {

@@ -9,4 +9,5 @@ bcisim_test(scenario_tests
     readme_test.cpp
     rakshit2020_test.cpp
     suggestion_test.cpp
+    cross_field_test.cpp
   LIBS bcisim_scenario)

@@ -1,0 +1,38 @@
+// Constraints between keys (load_scenario's cross-field checks): reported like any bad input,
+// at the value that supplied the offending key.
+#include <gtest/gtest.h>
+
+#include "engine/scenario/scenario.hpp"
+#include "test_support.hpp"
+
+namespace bcisim::scenario {
+namespace {
+
+using testing::error_of;
+using testing::ScratchDir;
+
+TEST(CrossField, StepMustStartBeforeTheEnd) {
+  ScratchDir dir;
+  const auto file = dir.write("s.yaml", "name: t\nexperiment: plant_step\nstep_response:\n  duration: 2\n  start_time: 2.5\n");
+  EXPECT_EQ(error_of([&] { load_scenario(file); }),
+            file.string() + ":5:15: step_response.start_time: expected a time before step_response.duration (2 s), got 2.5");
+}
+
+TEST(CrossField, DefaultedKeyIsReportedAtItsSection) {
+  // start_time defaults to 0.1 s; a duration of 0.05 s makes it late: the error points at the
+  // step_response section, where the default lives.
+  ScratchDir dir;
+  const auto file = dir.write("s.yaml", "name: t\nexperiment: plant_step\nstep_response:\n  duration: 0.05\n");
+  const std::string e = error_of([&] { load_scenario(file); });
+  EXPECT_EQ(e.rfind(file.string() + ":4:3: step_response.start_time: expected a time before", 0), 0u) << e;
+}
+
+TEST(CrossField, OverrideIsReportedAtTheSetOption) {
+  ScratchDir dir;
+  const auto file = dir.write("s.yaml", std::string(testing::kMinimal));
+  const std::string e = error_of([&] { load_scenario(file, {"step_response.trace_every=0.0001"}); });
+  EXPECT_EQ(e.rfind("--set[1]:1:27: step_response.trace_every: expected at least plant.communication_step", 0), 0u) << e;
+}
+
+}  // namespace
+}  // namespace bcisim::scenario
