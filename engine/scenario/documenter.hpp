@@ -85,6 +85,12 @@ class Documenter {
     row(name, spec.doc, spec.unit, spec.required ? kRequired : code(format_number_list(value)),
         expect_number_list(unitless));
   }
+  void string_list(std::string_view name, std::vector<std::string>& value, const StringListSpec& spec) {
+    std::string shown = "[";
+    for (std::size_t i = 0; i < value.size(); ++i) shown += (i > 0 ? ", " : "") + value[i];
+    shown += "]";
+    row(name, spec.doc, {}, spec.required ? kRequired : code(shown), expect_string_list(spec));
+  }
   template <class S>
   void section(std::string_view name, S& value, const SectionSpec& spec) {
     const std::string path = key_path(name);

@@ -72,4 +72,29 @@ std::string expect_number_list(const NumberListSpec& spec) {
   return text;
 }
 
+std::string expect_string_element(const StringListSpec& spec) {
+  if (spec.choices.empty()) return "a string";
+  std::string text = "one of ";
+  for (std::size_t i = 0; i < spec.choices.size(); ++i) {
+    if (i > 0) text += ", ";
+    text += spec.choices[i];
+  }
+  return text;
+}
+
+std::string expect_string_list(const StringListSpec& spec) {
+  std::string text = spec.unique ? "a list of distinct strings" : "a list of strings";
+  if (spec.max_size) {
+    if (*spec.max_size == spec.min_size) {
+      text += " with exactly " + std::to_string(spec.min_size) + " elements";
+    } else {
+      text += " with " + std::to_string(spec.min_size) + " to " + std::to_string(*spec.max_size) + " elements";
+    }
+  } else if (spec.min_size > 0) {
+    text += " with at least " + std::to_string(spec.min_size) + " elements";
+  }
+  if (!spec.choices.empty()) text += ", each " + expect_string_element(spec);
+  return text;
+}
+
 }  // namespace bcisim::scenario

@@ -24,5 +24,8 @@ std::string expect_integer(const IntegerSpec<std::int64_t>& spec);
 std::string expect_integer(const IntegerSpec<std::uint64_t>& spec);
 // "a list of numbers >= 0 (s) with 1 to 4 elements".
 std::string expect_number_list(const NumberListSpec& spec);
+// "a list of names (one of Fz, Cz, ...)" / "one of Fz, Cz, ..." for one element.
+std::string expect_string_list(const StringListSpec& spec);
+std::string expect_string_element(const StringListSpec& spec);
 
 }  // namespace bcisim::scenario

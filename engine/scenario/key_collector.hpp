@@ -31,6 +31,9 @@ class KeyCollector {
   void number_list(std::string_view name, std::vector<double>&, const NumberListSpec&) {
     add(name);
   }
+  void string_list(std::string_view name, std::vector<std::string>&, const StringListSpec&) {
+    add(name);
+  }
   template <class S>
   void section(std::string_view name, S&, const SectionSpec&) {
     add(name);

@@ -239,4 +239,41 @@ void Reader::number_list(std::string_view name, std::vector<double>& value,
   value = std::move(parsed);
 }
 
+void Reader::string_list(std::string_view name, std::vector<std::string>& value,
+                         const StringListSpec& spec) {
+  const std::string expected = expect_string_list(spec);
+  const Tree* node = field(name, spec.required, expected);
+  if (node == nullptr) return;
+  if (node->kind != Tree::Kind::kSequence || node->items.size() < spec.min_size ||
+      (spec.max_size && node->items.size() > *spec.max_size)) {
+    const std::string found = node->kind == Tree::Kind::kSequence
+                                  ? "a list of " + std::to_string(node->items.size()) + " elements"
+                                  : describe(*node);
+    throw ScenarioError(node->origin, key_path(name), expected, found);
+  }
+  std::vector<std::string> parsed;
+  for (std::size_t i = 0; i < node->items.size(); ++i) {
+    const Tree& item = node->items[i];
+    const std::string item_path = key_path(name) + "[" + std::to_string(i) + "]";
+    if (item.kind != Tree::Kind::kScalar) {
+      throw ScenarioError(item.origin, item_path, expect_string_element(spec), describe(item));
+    }
+    if (!spec.choices.empty()) {
+      bool known = false;
+      for (std::string_view choice : spec.choices) known = known || choice == item.scalar;
+      if (!known) throw ScenarioError(item.origin, item_path, expect_string_element(spec), describe(item));
+    }
+    if (spec.unique) {
+      for (std::size_t j = 0; j < parsed.size(); ++j) {
+        if (parsed[j] == item.scalar) {
+          throw ScenarioError(item.origin, item_path, "no element twice (it is element " + std::to_string(j) + " too)",
+                              describe(item));
+        }
+      }
+    }
+    parsed.push_back(item.scalar);
+  }
+  value = std::move(parsed);
+}
+
 }  // namespace bcisim::scenario

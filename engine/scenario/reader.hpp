@@ -44,6 +44,8 @@ class Reader {
   void path(std::string_view name, std::filesystem::path& value, const PathSpec& spec);
   void number_list(std::string_view name, std::vector<double>& value,
                    const NumberListSpec& spec);
+  void string_list(std::string_view name, std::vector<std::string>& value,
+                   const StringListSpec& spec);
 
   template <class E>
   void enumeration(std::string_view name, E& value, const EnumSpec<std::type_identity_t<E>>& spec) {

@@ -21,6 +21,7 @@
 //   enumeration(name, E&, EnumSpec<E>)                    one of a fixed list of names
 //   path(name, std::filesystem::path&, PathSpec)          existing file, relative to the scenario
 //   number_list(name, std::vector<double>&, NumberListSpec)
+//   string_list(name, std::vector<std::string>&, StringListSpec)  e.g. channel names
 //   section(name, S&, SectionSpec)                        nested struct (always present)
 //   optional_section(name, std::optional<S>&, SectionSpec)  nested struct, present if given
 
@@ -86,6 +87,15 @@ struct NumberListSpec {
   bool min_exclusive = false;
   std::optional<double> max{};
   bool max_exclusive = false;
+  std::size_t min_size = 0;
+  std::optional<std::size_t> max_size{};
+  bool required = false;
+  std::string_view doc{};
+};
+
+struct StringListSpec {
+  std::span<const std::string_view> choices{};  // allowed elements; empty: any string
+  bool unique = false;                          // no element twice
   std::size_t min_size = 0;
   std::optional<std::size_t> max_size{};
   bool required = false;

@@ -37,6 +37,15 @@ std::string format_number_list(const std::vector<double>& values) {
   return out + "]";
 }
 
+std::string format_string_list(const std::vector<std::string>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += quote_yaml(values[i]);
+  }
+  return out + "]";
+}
+
 void Writer::line(std::string_view name, const std::string& text, std::string_view unit) {
   out_ += std::string(static_cast<std::size_t>(indent_), ' ');
   out_ += name;

@@ -21,6 +21,8 @@ namespace bcisim::scenario {
 std::string quote_yaml(std::string_view text);
 // "[1, 0.5]".
 std::string format_number_list(const std::vector<double>& values);
+// "[\"Fz\", \"Cz\"]" (every element quoted).
+std::string format_string_list(const std::vector<std::string>& values);
 
 class Writer {
  public:
@@ -56,6 +58,9 @@ class Writer {
   void number_list(std::string_view name, std::vector<double>& value,
                    const NumberListSpec& spec) {
     line(name, format_number_list(value), spec.unit);
+  }
+  void string_list(std::string_view name, std::vector<std::string>& value, const StringListSpec&) {
+    line(name, format_string_list(value), {});
   }
   template <class S>
   void section(std::string_view name, S& value, const SectionSpec&) {

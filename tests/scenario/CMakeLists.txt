@@ -10,4 +10,5 @@ bcisim_test(scenario_tests
     rakshit2020_test.cpp
     suggestion_test.cpp
     cross_field_test.cpp
+    string_list_test.cpp
   LIBS bcisim_scenario)
