@@ -1,0 +1,24 @@
+# bcisim_ml: classifiers (liblinear/libsvm SVMs, LDA, QDA, naive Bayes, kNN, MLP) behind one
+# interface with JSON save/load, PSO feature selection (paper 1, eq. 5-8), classifier metrics and
+# the statistical tests of paper 1 (Friedman eq. 21-22, one-sample t-test), data splits.
+bcisim_library(bcisim_ml
+  classifier.cpp
+  json_matrix.cpp
+  standard_scaler.cpp
+  linear_svm.cpp
+  svc.cpp
+  lda.cpp
+  qda.cpp
+  gaussian_nb.cpp
+  knn.cpp
+  mlp.cpp
+  classifier_factory.cpp
+  pso_feature_selection.cpp
+  classification_metrics.cpp
+  special_functions.cpp
+  friedman_test.cpp
+  t_test.cpp
+  data_split.cpp)
+target_link_libraries(bcisim_ml
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json bcisim_kernel
+  PRIVATE bcisim_external_libsvm bcisim_external_liblinear)

@@ -1,0 +1,40 @@
+#include "models/ml/classifier_factory.hpp"
+
+#include <stdexcept>
+
+#include "models/ml/gaussian_nb.hpp"
+#include "models/ml/knn.hpp"
+#include "models/ml/lda.hpp"
+#include "models/ml/linear_svm.hpp"
+#include "models/ml/mlp.hpp"
+#include "models/ml/qda.hpp"
+#include "models/ml/svc.hpp"
+
+namespace bcisim::ml {
+
+std::vector<std::string> classifier_names() {
+  return {"linear_svm", "svc", "svc_linear", "lda", "qda", "gaussian_nb", "knn", "mlp"};
+}
+
+std::unique_ptr<Classifier> make_classifier(const std::string& name) {
+  if (name == LinearSvm::kName) return std::make_unique<LinearSvm>();
+  if (name == Svc::kName) return std::make_unique<Svc>();
+  if (name == "svc_linear") return std::make_unique<Svc>(SvcParams{.kernel = SvcKernel::kLinear});
+  if (name == Lda::kName) return std::make_unique<Lda>();
+  if (name == Qda::kName) return std::make_unique<Qda>();
+  if (name == GaussianNb::kName) return std::make_unique<GaussianNb>();
+  if (name == Knn::kName) return std::make_unique<Knn>();
+  if (name == Mlp::kName) return std::make_unique<Mlp>();
+  std::string known;
+  for (const auto& n : classifier_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown classifier '" + name + "' (" + known + ")");
+}
+
+std::unique_ptr<Classifier> load_classifier(const nlohmann::json& j) {
+  // "svc_linear" is only a factory alias: the JSON of any Svc says "svc" and keeps its kernel.
+  auto c = make_classifier(j.at("name").get<std::string>());
+  c->load_json(j);
+  return c;
+}
+
+}  // namespace bcisim::ml
