@@ -1,0 +1,2 @@
+file(GLOB BCISIM_EEG_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+bcisim_test(eeg_synth_tests SOURCES ${BCISIM_EEG_TESTS} LIBS bcisim_eeg)

@@ -1,0 +1,5 @@
+# ---- eeg_synth EDF+ writer: read back by mne.io.read_raw_edf (names, rate, samples, annotations)
+add_executable(edf_oracle_write edf_oracle_write.cpp)
+target_compile_options(edf_oracle_write PRIVATE ${BCISIM_WARNINGS})
+target_link_libraries(edf_oracle_write PRIVATE bcisim_eeg)
+bcisim_oracle(oracle_edf_mne test_edf_oracle.py edf_oracle_write)
