@@ -1,0 +1,5 @@
+# bcisim_subject: the simulated person: cue protocols it follows, and (issue 5) intention,
+# attention and perception of the device, turned into source activations of eeg_synth.
+bcisim_library(bcisim_subject
+  calibration_protocol.cpp)
+target_link_libraries(bcisim_subject PUBLIC bcisim_kernel)
