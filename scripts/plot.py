@@ -2,6 +2,7 @@
 """bcisim plots (matplotlib, /usr/bin/python3). One argparse subcommand per figure.
 
   plot.py root-locus LOCUS.csv --out locus.png [--features LOCUS.features.json]
+  plot.py calibration RUN_DIR --subject 0 --out figs7-9.png   (from `bcisim synth` output)
 
 Subcommands register themselves in SUBCOMMANDS below: add `step`, `fig3`, ... by writing an
 `add_<name>_parser(subparsers)` function that sets `func=` and appending it to the list.
@@ -110,7 +111,106 @@ def add_root_locus_parser(subparsers):
     p.set_defaults(func=plot_root_locus)
 
 
-SUBCOMMANDS = [add_root_locus_parser]
+# ---- calibration: Figs. 7-9 of Rakshit et al. 2020 from a synthetic recording -------------------
+# Reads RUN_DIR/sNN/eeg.edf (EDF+ written by `bcisim synth`) with MNE; epochs come from the
+# EDF+ annotations ("p300 ...", "ssvep f=7", "mi side=right").
+
+def _annotation_onsets(raw, prefix):
+    return [float(a["onset"]) for a in raw.annotations if a["description"].startswith(prefix)]
+
+
+def _epochs(data, fs, onsets, t0, t1):
+    import numpy as np
+    i0, i1 = int(round(t0 * fs)), int(round(t1 * fs))
+    out = []
+    for onset in onsets:
+        k = int(round(onset * fs))
+        if k + i0 >= 0 and k + i1 <= data.shape[-1]:
+            out.append(data[..., k + i0:k + i1])
+    return np.array(out), (np.arange(i0, i1) / fs)
+
+
+def plot_calibration(args):
+    import mne
+    import numpy as np
+    from scipy import signal
+
+    path = os.path.join(args.run_dir, f"s{args.subject:02d}", "eeg.edf")
+    raw = mne.io.read_raw_edf(path, preload=True, verbose="error")
+    fs = raw.info["sfreq"]
+    x = raw.get_data() * 1e6  # V -> uV
+    names = raw.ch_names
+    x = x - x.mean(axis=0, keepdims=True)  # CAR, Section III.A
+
+    def band(lo, hi):
+        sos = signal.ellip(3, 1, 60, [lo, hi], btype="bandpass", output="sos", fs=fs)
+        return signal.sosfiltfilt(sos, x, axis=-1)
+
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    # Fig. 7: P300 at Cz, 0.1-10 Hz (Section III.D), single trials dotted, average solid.
+    ax = axes[0]
+    cz = band(0.1, 10)[names.index(args.p300_channel)]
+    ep, t = _epochs(cz, fs, _annotation_onsets(raw, "p300"), -0.2, 0.8)
+    ep = ep - ep[:, t < 0].mean(axis=1, keepdims=True)
+    for trial in ep[:5]:
+        ax.plot(t * 1e3, trial, ":", lw=1)
+    ax.plot(t * 1e3, ep.mean(axis=0), "r-", lw=2, label=f"average of {len(ep)}")
+    ax.axvline(0, color="k", lw=0.5)
+    ax.set(xlabel="time after the crossing (ms)", ylabel="amplitude (uV)", title=f"Fig. 7: P300 at {args.p300_channel}")
+    ax.legend(fontsize=8)
+    # Fig. 8: PSD at O1 during gaze at the 7 Hz LED, 0.1-30 Hz.
+    ax = axes[1]
+    o1 = band(0.1, 30)[names.index(args.ssvep_channel)]
+    ep, _ = _epochs(o1, fs, _annotation_onsets(raw, f"ssvep f={args.ssvep_frequency:g}"), 0.5, 4.0)
+    psds = []
+    for trial in ep:
+        f, p = signal.welch(trial, fs=fs, nperseg=min(len(trial), int(2 * fs)))
+        psds.append(10 * np.log10(p))
+    psds = np.array(psds)
+    for row in psds[:5]:
+        ax.plot(f, row, ":", lw=1)
+    ax.plot(f, psds.mean(axis=0), "k-", lw=2, label=f"average of {len(psds)}")
+    shown = psds[:5, (f >= 1) & (f <= 30)]
+    ax.set_ylim(shown.min() - 3, shown.max() + 3)
+    ax.set(xlim=(0, 30), xlabel="frequency (Hz)", ylabel="PSD (dB re 1 uV^2/Hz)",
+           title=f"Fig. 8: SSVEP {args.ssvep_frequency:g} Hz at {args.ssvep_channel}")
+    ax.legend(fontsize=8)
+    # Fig. 9: ERD % at C3 for right-hand MI, 8-11 Hz (Pfurtscheller and Lopes da Silva 1999).
+    ax = axes[2]
+    c3 = band(8, 11)[names.index(args.erd_channel)]
+    ep, t = _epochs(c3, fs, _annotation_onsets(raw, "mi side=right"), -1.5, 5.0)
+    power = ep ** 2
+    kernel = np.ones(int(0.25 * fs)) / int(0.25 * fs)
+    smooth = np.array([np.convolve(p, kernel, mode="same") for p in power])
+    ref = smooth[:, (t >= -1.25) & (t < -0.25)].mean()
+    for trial in smooth[:5]:
+        ax.plot(t, 100 * (trial - ref) / ref, ":", lw=1)
+    ax.plot(t, 100 * (smooth.mean(axis=0) - ref) / ref, "k-", lw=2, label=f"average of {len(smooth)}")
+    ax.axvline(0, color="k", lw=0.5)
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set(xlabel="time after the MI cue (s)", ylabel="ERD/ERS (%)", title=f"Fig. 9: ERD % at {args.erd_channel}, right-hand MI")
+    ax.legend(fontsize=8)
+    fig.suptitle(f"bcisim synthetic calibration session, subject {args.subject}")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=args.dpi)
+    print(f"wrote {args.out}")
+    return 0
+
+
+def add_calibration_parser(subparsers):
+    p = subparsers.add_parser("calibration", help="Figs. 7-9 of Rakshit et al. 2020 from a `bcisim synth` run")
+    p.add_argument("run_dir", help="output directory of bcisim synth")
+    p.add_argument("--subject", type=int, default=0)
+    p.add_argument("--out", required=True, help="output image (PNG)")
+    p.add_argument("--p300-channel", default="Cz")
+    p.add_argument("--ssvep-channel", default="O1")
+    p.add_argument("--ssvep-frequency", type=float, default=7.0)
+    p.add_argument("--erd-channel", default="C3")
+    p.add_argument("--dpi", type=int, default=120)
+    p.set_defaults(func=plot_calibration)
+
+
+SUBCOMMANDS = [add_root_locus_parser, add_calibration_parser]
 
 
 def main(argv=None):

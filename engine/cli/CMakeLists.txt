@@ -1,4 +1,4 @@
 # The bcisim executable (CLI11).
 add_executable(bcisim main.cpp commands.cpp)
 target_compile_options(bcisim PRIVATE ${BCISIM_WARNINGS})
-target_link_libraries(bcisim PRIVATE bcisim_run CLI11::CLI11)
+target_link_libraries(bcisim PRIVATE bcisim_run bcisim_eeg CLI11::CLI11)

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "eeg_synth/subject_profile.hpp"
 #include "engine/run/linear_analysis.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -59,8 +60,12 @@ int run_command(const RunArgs& args) {
   }
   const std::filesystem::path out_dir = args.out_dir ? *args.out_dir : std::filesystem::path("results") / sc.name;
   try {
-    const run::ExperimentOutput output = run::execute(sc);
-    run::write_output_directory(sc, output, out_dir);
+    if (args.required_experiment && sc.experiment != *args.required_experiment) {
+      std::cerr << args.scenario_file.string() << ": experiment: expected " << args.required_experiment_name
+                << " for this command, got another experiment (use bcisim run)\n";
+      return kExitBadInput;
+    }
+    const run::ExperimentOutput output = run::run_to_directory(sc, out_dir);
     std::cout << output.summary << "results in " << out_dir.string() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "bcisim: run failed: " << e.what() << "\n";
@@ -78,6 +83,33 @@ int validate_command(const std::filesystem::path& file, const std::vector<std::s
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   }
+}
+
+int subjects_command(const std::filesystem::path& file, const std::vector<std::string>& sets) {
+  scenario::Scenario sc;
+  try {
+    sc = scenario::load_scenario(file, sets);
+  } catch (const scenario::ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::vector<std::vector<eeg::ProfileRow>> profiles;
+  for (std::int64_t i = 0; i < sc.subjects.count; ++i) {
+    const auto index = static_cast<std::uint64_t>(sc.subjects.first + i);
+    profiles.push_back(eeg::describe(eeg::draw_subject(eeg::PopulationParams{}, sc.subjects.population_seed, index)));
+  }
+  std::cout << "subjects " << sc.subjects.first << ".." << sc.subjects.first + sc.subjects.count - 1 << " of population seed "
+            << sc.subjects.population_seed << "\n";
+  std::printf("%-26s %-6s", "parameter", "unit");
+  for (std::int64_t i = 0; i < sc.subjects.count; ++i) std::printf("  s%-7lld", static_cast<long long>(sc.subjects.first + i));
+  std::printf("\n");
+  for (std::size_t r = 0; r < profiles.front().size(); ++r) {
+    std::printf("%-26s %-6s", profiles.front()[r].name.c_str(), profiles.front()[r].unit.c_str());
+    for (const auto& p : profiles) std::printf(" %9.4g", p[r].value);
+    std::printf("\n");
+  }
+  std::fflush(stdout);
+  return kExitOk;
 }
 
 int schema_command() {

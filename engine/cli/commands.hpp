@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/scenario/scenario_config.hpp"
+
 namespace bcisim::cli {
 
 inline constexpr int kExitOk = 0;
@@ -16,10 +18,15 @@ struct RunArgs {
   std::filesystem::path scenario_file;
   std::vector<std::string> set_overrides;
   std::optional<std::filesystem::path> out_dir;  // default: results/<scenario name>
+  // Set by commands bound to one experiment (`synth`): another experiment is bad input.
+  std::optional<scenario::Experiment> required_experiment;
+  std::string required_experiment_name;
 };
 int run_command(const RunArgs& args);
 int validate_command(const std::filesystem::path& scenario_file, const std::vector<std::string>& set_overrides);
 int schema_command();
+// Prints the profiles of the scenario's subjects (eeg_synth population), one column per subject.
+int subjects_command(const std::filesystem::path& scenario_file, const std::vector<std::string>& set_overrides);
 
 struct RootLocusArgs {
   double lambda_per_s = 0.5;

@@ -16,6 +16,20 @@ int main(int argc, char** argv) {
   run->add_option("--set", run_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
   run->add_option("--out", run_args.out_dir, "Output directory (default: results/<scenario name>)");
 
+  RunArgs synth_args;
+  synth_args.required_experiment = bcisim::scenario::Experiment::kSynth;
+  synth_args.required_experiment_name = "synth";
+  auto* synth = app.add_subcommand("synth", "Run a scripted protocol (experiment: synth) without decoder or robot: eeg.edf per subject, events.jsonl");
+  synth->add_option("file", synth_args.scenario_file, "Scenario file (YAML)")->required();
+  synth->add_option("--set", synth_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
+  synth->add_option("--out", synth_args.out_dir, "Output directory (default: results/<scenario name>)");
+
+  std::filesystem::path subjects_file;
+  std::vector<std::string> subjects_sets;
+  auto* subjects = app.add_subcommand("subjects", "Print the profiles of a scenario's simulated subjects");
+  subjects->add_option("file", subjects_file, "Scenario file (YAML)")->required();
+  subjects->add_option("--set", subjects_sets, "Override a key: --set key.path=value (repeatable)");
+
   std::filesystem::path validate_file;
   std::vector<std::string> validate_sets;
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
@@ -57,6 +71,8 @@ int main(int argc, char** argv) {
   }
 
   if (*run) return run_command(run_args);
+  if (*synth) return run_command(synth_args);
+  if (*subjects) return subjects_command(subjects_file, subjects_sets);
   if (*validate) return validate_command(validate_file, validate_sets);
   if (*schema) return schema_command();
   if (*root_locus) return analyze_root_locus_command(rl);

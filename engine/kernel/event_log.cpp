@@ -1,5 +1,6 @@
 #include "engine/kernel/event_log.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "engine/kernel/json_text.hpp"
@@ -62,7 +63,11 @@ std::string EventLog::to_json_line(const EventRecord& r) {
 }
 
 void EventLog::write_jsonl(std::ostream& out) const {
-  for (const auto& r : records_) out << to_json_line(r) << '\n';
+  std::vector<const EventRecord*> ordered;
+  ordered.reserve(records_.size());
+  for (const auto& r : records_) ordered.push_back(&r);
+  std::stable_sort(ordered.begin(), ordered.end(), [](const EventRecord* a, const EventRecord* b) { return a->time < b->time; });
+  for (const EventRecord* r : ordered) out << to_json_line(*r) << '\n';
 }
 
 }  // namespace bcisim::kernel

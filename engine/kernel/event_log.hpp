@@ -49,7 +49,9 @@ class EventLog {
   // Records of one kind (and optionally one source), in log order.
   std::vector<const EventRecord*> select(std::string_view kind, std::string_view source = {}) const;
 
-  // One JSON object per line, in the order the events were recorded.
+  // One JSON object per line, in time order; records with equal times keep the order in which
+  // they were recorded. (A component may record a happening after the fact with its own time,
+  // e.g. a blink found while generating a block of EEG, so record order alone is not time order.)
   void write_jsonl(std::ostream& out) const;
   static std::string to_json_line(const EventRecord& r);
 

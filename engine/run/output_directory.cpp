@@ -27,7 +27,13 @@ OutputDirectory::~OutputDirectory() {
   }
 }
 
-fs::path OutputDirectory::staging_path(std::string_view name) const { return staging_dir_ / fs::path(name); }
+fs::path OutputDirectory::staging_path(std::string_view name) const {
+  const fs::path path = staging_dir_ / fs::path(name);
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);  // names may have folders ("s00/eeg.edf")
+  if (ec) throw std::runtime_error("cannot create " + path.parent_path().string() + ": " + ec.message());
+  return path;
+}
 
 void OutputDirectory::write_file(std::string_view name, std::string_view contents) {
   const fs::path path = staging_path(name);

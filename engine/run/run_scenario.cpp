@@ -4,19 +4,27 @@
 
 #include "engine/run/output_directory.hpp"
 #include "engine/run/plant_step_experiment.hpp"
+#include "engine/run/synth_experiment.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace bcisim::run {
 
-ExperimentOutput execute(const scenario::Scenario& sc) {
+ExperimentOutput execute(const scenario::Scenario& sc, OutputDirectory* files) {
   switch (sc.experiment) {
     case scenario::Experiment::kPlantStep: return run_plant_step(sc);
+    case scenario::Experiment::kSynth: return run_synth(sc, files);
   }
   throw std::logic_error("unhandled experiment");
 }
 
-void write_output_directory(const scenario::Scenario& sc, const ExperimentOutput& output, const std::filesystem::path& out_dir) {
+ExperimentOutput run_to_directory(const scenario::Scenario& sc, const std::filesystem::path& out_dir) {
   OutputDirectory dir(out_dir);
+  ExperimentOutput output = execute(sc, &dir);
+  write_output_directory(sc, output, dir);
+  return output;
+}
+
+void write_output_directory(const scenario::Scenario& sc, const ExperimentOutput& output, OutputDirectory& dir) {
   dir.write_file("scenario.resolved.yaml", scenario::resolved_yaml(sc));
   std::ostringstream events;
   output.events.write_jsonl(events);

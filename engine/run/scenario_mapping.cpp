@@ -33,4 +33,26 @@ LinearAnalysisInput to_linear_analysis_input(const scenario::Scenario& s) {
   return in;
 }
 
+eeg::GeneratorOptions to_generator_options(const scenario::EegConfig& c) {
+  eeg::GeneratorOptions o;
+  o.line_frequency_hz = static_cast<double>(c.line_frequency);
+  o.reference.kind = c.reference == scenario::EegReference::kAverage ? eeg::ReferenceKind::kAverage : eeg::ReferenceKind::kLinkedEars;
+  return o;
+}
+
+subject::CalibrationOptions to_calibration_options(const scenario::CalibrationConfig& c) {
+  subject::CalibrationOptions o;
+  o.repetitions = static_cast<int>(c.repetitions);
+  o.ssvep_frequencies_hz = c.ssvep_frequencies;
+  o.fixation_s = c.fixation;
+  o.gaze_s = c.gaze;
+  o.motor_imagery_s = c.motor_imagery;
+  o.crossing_slide_s = c.crossing_slide;
+  o.rest_s = c.rest;
+  o.crossing_window_start_s = c.crossing_window_start;
+  o.crossing_window_end_s = c.crossing_window_end;
+  o.lead_in_s = c.lead_in;
+  return o;
+}
+
 }  // namespace bcisim::run

@@ -39,6 +39,17 @@ void check_cross_fields(const Tree& tree, const Scenario& s) {
                             " s): the trace is sampled at communication points",
                         format_number(step.trace_every));
   }
+  if (s.eeg.line_frequency != 50 && s.eeg.line_frequency != 60) {
+    throw ScenarioError(origin_of(tree, "eeg.line_frequency"), "eeg.line_frequency", "50 or 60 (Hz)",
+                        format_number(s.eeg.line_frequency));
+  }
+  const auto& cal = s.calibration;
+  if (!(cal.crossing_window_start <= cal.crossing_window_end && cal.crossing_window_end < cal.crossing_slide)) {
+    throw ScenarioError(origin_of(tree, "calibration.crossing_window_end"), "calibration.crossing_window_end",
+                        "crossing_window_start <= crossing_window_end < crossing_slide (" +
+                            format_number(cal.crossing_slide) + " s)",
+                        format_number(cal.crossing_window_end));
+  }
 }
 
 }  // namespace

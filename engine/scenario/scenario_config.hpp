@@ -7,17 +7,22 @@
 #include <string>
 
 #include "engine/scenario/analysis_config.hpp"
+#include "engine/scenario/calibration_config.hpp"
+#include "engine/scenario/eeg_config.hpp"
 #include "engine/scenario/plant_config.hpp"
 #include "engine/scenario/schema.hpp"
 #include "engine/scenario/step_response_config.hpp"
+#include "engine/scenario/subjects_config.hpp"
 
 namespace bcisim::scenario {
 
-enum class Experiment { kPlantStep };
+enum class Experiment { kPlantStep, kSynth };
 
-inline constexpr std::array<EnumChoice<Experiment>, 1> kExperimentChoices{{
+inline constexpr std::array<EnumChoice<Experiment>, 2> kExperimentChoices{{
     {Experiment::kPlantStep, "plant_step",
      "the motor alone: voltage step response, plus the linear analysis of Section IV"},
+    {Experiment::kSynth, "synth",
+     "each subject's simulated EEG while following the calibration protocol; no decoder or robot (eeg.edf, events.jsonl)"},
 }};
 
 struct Scenario {
@@ -28,6 +33,9 @@ struct Scenario {
   PlantConfig plant;
   StepResponseConfig step_response;
   AnalysisConfig analysis;
+  EegConfig eeg;
+  SubjectsConfig subjects;
+  CalibrationConfig calibration;
 
   bool operator==(const Scenario&) const = default;
 };
@@ -45,6 +53,10 @@ void visit_fields(V& v, Scenario& c) {
             {.doc = "The `plant_step` experiment: a voltage step applied to the motor at rest."});
   v.section("analysis", c.analysis,
             {.doc = "Linear analysis of the Section IV loop (Rakshit 2020, eq. (11)-(20))."});
+  v.section("eeg", c.eeg, {.doc = "The simulated EEG recording (eeg_synth)."});
+  v.section("subjects", c.subjects, {.doc = "The simulated subjects, drawn from eeg_synth's population."});
+  v.section("calibration", c.calibration,
+            {.doc = "The calibration session of Rakshit 2020, Section V.B (the `synth` experiment's protocol)."});
 }
 
 }  // namespace bcisim::scenario

@@ -11,3 +11,7 @@ endfunction()
 
 bcisim_bench(bench_kernel SOURCES bench_kernel.cpp LIBS bcisim_kernel)
 bcisim_bench(bench_plant SOURCES bench_plant.cpp LIBS bcisim_plant)
+bcisim_bench(bench_amplifier SOURCES bench_amplifier.cpp LIBS bcisim_eeg)
+bcisim_bench(bench_dsp SOURCES bench_dsp.cpp LIBS bcisim_dsp)
+bcisim_bench(bench_ml SOURCES bench_ml.cpp LIBS bcisim_ml)
+bcisim_bench(bench_eeg SOURCES bench_eeg.cpp LIBS bcisim_eeg)

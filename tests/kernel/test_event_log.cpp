@@ -13,13 +13,27 @@ using namespace bcisim::kernel;
 TEST(EventLog, JsonLineFormat) {
   EventLog log;
   log.record(Time::from_ms(100), "stimulus", "voltage_step", {{"voltage_v", 1.0}, {"link", 2}, {"ok", true}, {"note", "a \"q\"\n"}});
-  log.record(Time::from_ns(1), "x", "y", {{"v", 0.1}, {"bad", std::nan("")}});
+  log.record(Time::from_ms(200), "x", "y", {{"v", 0.1}, {"bad", std::nan("")}});
   std::ostringstream out;
   log.write_jsonl(out);
   EXPECT_EQ(out.str(),
             "{\"t_ns\":100000000,\"source\":\"stimulus\",\"kind\":\"voltage_step\",\"voltage_v\":1,\"link\":2,"
             "\"ok\":true,\"note\":\"a \\\"q\\\"\\n\"}\n"
-            "{\"t_ns\":1,\"source\":\"x\",\"kind\":\"y\",\"v\":0.1,\"bad\":null}\n");
+            "{\"t_ns\":200000000,\"source\":\"x\",\"kind\":\"y\",\"v\":0.1,\"bad\":null}\n");
+}
+
+TEST(EventLog, WrittenInTimeOrderStableForTies) {
+  EventLog log;
+  log.record(Time::from_ms(5), "a", "first");
+  log.record(Time::from_ms(3), "b", "late_record_of_earlier_event");
+  log.record(Time::from_ms(5), "c", "second");
+  std::ostringstream out;
+  log.write_jsonl(out);
+  EXPECT_EQ(out.str(),
+            "{\"t_ns\":3000000,\"source\":\"b\",\"kind\":\"late_record_of_earlier_event\"}\n"
+            "{\"t_ns\":5000000,\"source\":\"a\",\"kind\":\"first\"}\n"
+            "{\"t_ns\":5000000,\"source\":\"c\",\"kind\":\"second\"}\n");
+  EXPECT_EQ(log.records()[0].kind, "first");  // records() keeps record order
 }
 
 TEST(EventLog, NumbersRoundTrip) {

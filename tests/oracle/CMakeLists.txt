@@ -7,8 +7,9 @@ function(bcisim_oracle name script dump_target)
                    $<TARGET_FILE:${dump_target}>)
 endfunction()
 
-# ---- plant: G1/G2, closed-loop poles, margin, linear step response, CVODE motor ---------------
-add_executable(plant_oracle_dump plant_oracle_dump.cpp)
-target_compile_options(plant_oracle_dump PRIVATE ${BCISIM_WARNINGS})
-target_link_libraries(plant_oracle_dump PRIVATE bcisim_plant)
-bcisim_oracle(oracle_plant test_plant_oracle.py plant_oracle_dump)
+# One file per topic (plant.cmake, dsp.cmake, ml.cmake, edf.cmake, ...), so that each module's
+# oracles are declared next to each other and adding a topic touches no shared file.
+file(GLOB BCISIM_ORACLE_TOPICS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(topic IN LISTS BCISIM_ORACLE_TOPICS)
+  include(${topic})
+endforeach()

@@ -167,3 +167,39 @@ TEST(Cli, MissingScenarioFileExitsTwo) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/x.yaml"), std::string::npos);
 }
+
+namespace {
+const std::string kCalibration = std::string(BCISIM_SOURCE_DIR) + "/scenarios/rakshit2020_calibration.yaml";
+const std::string kSmallSynth = " --set subjects.count=2 --set calibration.repetitions=3";
+}  // namespace
+
+TEST(CliSynth, SameScenarioTwiceGivesIdenticalRecordingsAndLog) {
+  Scratch s("synth_determinism");
+  const Result a = run_cli("synth " + kCalibration + kSmallSynth + " --out " + (s.dir() / "a").string());
+  const Result b = run_cli("synth " + kCalibration + kSmallSynth + " --out " + (s.dir() / "b").string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  for (const char* f : {"metrics.json", "events.jsonl", "trials.csv", "s00/eeg.edf", "s01/eeg.edf"}) {
+    const std::string x = slurp(s.dir() / "a" / f);
+    EXPECT_GT(x.size(), 50u) << f;
+    EXPECT_EQ(x, slurp(s.dir() / "b" / f)) << f << " differs between two runs";
+  }
+  EXPECT_NE(slurp(s.dir() / "a" / "s00/eeg.edf"), slurp(s.dir() / "a" / "s01/eeg.edf"));
+}
+
+TEST(CliSynth, RefusesAnotherExperimentAsBadInput) {
+  Scratch s("synth_wrong");
+  const Result r = run_cli("synth " + kScenario + " --out " + (s.dir() / "o").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("experiment"), std::string::npos);
+  EXPECT_FALSE(fs::exists(s.dir() / "o"));
+}
+
+TEST(CliSynth, SubjectsPrintsEveryProfileParameterPerSubject) {
+  const Result r = run_cli("subjects " + kCalibration + " --set subjects.count=3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("p300_latency_s"), std::string::npos);
+  EXPECT_NE(r.output.find("erd_mu_depth"), std::string::npos);
+  EXPECT_NE(r.output.find("s2"), std::string::npos);
+  EXPECT_EQ(run_cli("subjects " + kCalibration + " --set subjects.count=0").exit_code, 2);
+}
