@@ -65,6 +65,7 @@ add_subdirectory(models/dsp)
 add_subdirectory(models/ml)
 add_subdirectory(models/plant)
 add_subdirectory(models/subject)
+add_subdirectory(models/decoders)
 add_subdirectory(engine/run)
 add_subdirectory(engine/cli)
 

@@ -5,6 +5,7 @@ bcisim_library(bcisim_run
   linear_analysis.cpp
   scenario_mapping.cpp
   plant_step_experiment.cpp
+  calibration_session.cpp
   synth_experiment.cpp
   run_scenario.cpp)
-target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_kernel nlohmann_json::nlohmann_json)
+target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_decoders bcisim_kernel nlohmann_json::nlohmann_json)

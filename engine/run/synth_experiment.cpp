@@ -7,17 +7,12 @@
 #include <vector>
 
 #include "eeg_synth/edf_writer.hpp"
-#include "eeg_synth/eeg_generator.hpp"
-#include "eeg_synth/montage.hpp"
 #include "eeg_synth/subject_profile.hpp"
-#include "engine/kernel/simulator.hpp"
-#include "engine/run/scenario_mapping.hpp"
-#include "models/subject/calibration_protocol.hpp"
+#include "engine/run/calibration_session.hpp"
 
 namespace bcisim::run {
 namespace {
 
-using kernel::Phase;
 using kernel::Time;
 using nlohmann::ordered_json;
 
@@ -31,15 +26,6 @@ std::string subject_folder(std::uint64_t index) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "s%02llu", static_cast<unsigned long long>(index));
   return buf;
-}
-
-// The text of a cue's EDF annotation and event-log fields.
-std::string cue_annotation(const subject::Cue& c) {
-  switch (c.kind) {
-    case subject::CueKind::kGaze: return "ssvep f=" + fmt("%g", c.frequency_hz);
-    case subject::CueKind::kMotorImagery: return std::string("mi side=") + std::string(subject::to_string(c.mi_side));
-    default: return std::string(subject::to_string(c.kind));
-  }
 }
 
 // Running statistics of one subject's recording, measured on the generated samples.
@@ -63,15 +49,6 @@ struct SubjectResult {
 };
 
 SubjectResult run_one_subject(const scenario::Scenario& sc, std::uint64_t index, kernel::EventLog& log, OutputDirectory* files) {
-  const eeg::SubjectProfile profile = eeg::draw_subject(eeg::PopulationParams{}, sc.subjects.population_seed, index);
-  const eeg::Montage montage = eeg::make_montage(sc.eeg.channels);
-  eeg::EegGenerator generator(montage, sc.eeg.sampling_rate, profile, eeg::GeneratorKey{.seed = sc.seed, .subject = index},
-                              to_generator_options(sc.eeg));
-  kernel::RandomStream order(kernel::StreamKey{.seed = sc.seed, .subject = index, .path = "protocol/order"});
-  const subject::CalibrationOptions options = to_calibration_options(sc.calibration);
-  const std::vector<subject::Cue> cues = subject::rakshit2020_calibration(options, order);
-  const Time t_end = subject::protocol_end(cues, options);
-
   std::unique_ptr<eeg::EdfWriter> edf;
   const std::string edf_name = subject_folder(index) + "/eeg.edf";
   if (files != nullptr && sc.eeg.edf) {
@@ -81,81 +58,32 @@ SubjectResult run_one_subject(const scenario::Scenario& sc, std::uint64_t index,
     o.patient_code = subject_folder(index);
     edf = std::make_unique<eeg::EdfWriter>(files->staging_path(edf_name), sc.eeg.channels, static_cast<double>(sc.eeg.sampling_rate), o);
   }
-  auto annotate = [&](Time onset, Time duration, const std::string& text) {
-    if (edf) edf->add_annotation(onset, duration, text);
-  };
-  const auto subject_field = kernel::Field("subject", static_cast<std::int64_t>(index));
-
-  kernel::Simulator sim;
-  // The scripted person follows each cue at its onset (perception phase: before the EEG of the
-  // instant is generated, so the brain's response starts on time).
+  RecordingStats stats;
+  const CalibrationSession session = simulate_calibration_session(
+      sc, index, log,
+      [&](const Eigen::Ref<const Eigen::MatrixXd>& block) {
+        stats.add(block);
+        if (edf) edf->append(block);
+      },
+      [&](Time onset, Time duration, const std::string& text) {
+        if (edf) edf->add_annotation(onset, duration, text);
+      });
+  if (edf) edf->close();
+  const Time t_end = session.end;
+  const auto& cues = session.cues;
+  const eeg::SubjectProfile& profile = session.profile;
   int erps_elicited = 0;
   std::vector<double> p300_latencies_ms;
-  for (const subject::Cue& cue : cues) {
-    sim.schedule(cue.onset, Phase::perception, [&, cue] {
-      std::vector<kernel::Field> fields{subject_field, {"cue", std::string(subject::to_string(cue.kind))}, {"repetition", cue.repetition},
-                                        {"duration_s", cue.duration.seconds()}};
-      if (cue.kind == subject::CueKind::kGaze) fields.emplace_back("frequency_hz", cue.frequency_hz);
-      if (cue.kind == subject::CueKind::kMotorImagery) fields.emplace_back("mi_side", std::string(subject::to_string(cue.mi_side)));
-      if (cue.kind == subject::CueKind::kTargetCrossing) fields.emplace_back("crossing_t_s", cue.event.seconds());
-      log.record(sim.now(), "protocol", "cue", std::move(fields));
-      annotate(cue.onset, cue.duration, cue_annotation(cue));
-      const Time end = cue.onset + cue.duration;
-      switch (cue.kind) {
-        case subject::CueKind::kGaze:
-          generator.start_gaze(cue.frequency_hz, cue.onset);
-          generator.stop_gaze(end);
-          break;
-        case subject::CueKind::kMotorImagery:
-          generator.start_motor_imagery(cue.mi_side == subject::MiSide::kLeft ? eeg::MotorImagery::kLeftHand : eeg::MotorImagery::kRightHand,
-                                        cue.onset);
-          generator.stop_motor_imagery(end);
-          break;
-        case subject::CueKind::kTargetCrossing:
-          // The crossing is an oddball the person perceives at its instant (Section V.B, last slide).
-          sim.schedule(cue.event, Phase::perception, [&, cue] {
-            log.record(sim.now(), "arm", "crossing", {subject_field, {"repetition", cue.repetition}});
-            const eeg::ErpDraw d = generator.emit_erp(eeg::ErpKind::kP300, sim.now());
-            log.record(sim.now(), "brain", "erp",
-                       {subject_field, {"erp", "p300"}, {"elicited", d.elicited}, {"latency_s", d.latency_s}, {"amplitude_uv", d.amplitude_uv}});
-            annotate(sim.now(), Time{}, d.elicited ? "p300 latency_ms=" + fmt("%.1f", d.latency_s * 1e3) + " amplitude_uv=" + fmt("%.2f", d.amplitude_uv)
-                                                   : std::string("p300 missed"));
-            if (d.elicited) {
-              ++erps_elicited;
-              p300_latencies_ms.push_back(d.latency_s * 1e3);
-            }
-          });
-          break;
-        default: break;
-      }
-    });
+  for (const eeg::ErpDraw& d : session.erps) {
+    if (!d.elicited) continue;
+    ++erps_elicited;
+    p300_latencies_ms.push_back(d.latency_s * 1e3);
   }
-
-  // EEG in blocks (eeg phase): every sample with time < now is generated, written and measured.
-  const Time block = Time::from_seconds_rounded(sc.eeg.block_duration);
-  Eigen::MatrixXd buffer(montage.size(), std::max<std::int64_t>(1, generator.samples_until(block) + 2));
-  RecordingStats stats;
   int blinks = 0;
-  auto generate_until = [&](Time t) {
-    std::int64_t n = generator.samples_until(t);
-    while (n > 0) {
-      const std::int64_t m = std::min<std::int64_t>(n, buffer.cols());
-      generator.generate(m, buffer);
-      const auto part = buffer.leftCols(m);
-      stats.add(part);
-      if (edf) edf->append(part);
-      n -= m;
-    }
-    for (const eeg::BlinkRecord& b : generator.take_spontaneous_blinks()) {
-      ++blinks;
-      log.record(b.at, "brain", "blink", {subject_field, {"spontaneous", true}, {"amplitude_uv", b.amplitude_uv}, {"duration_s", b.duration_s}});
-      annotate(b.at, Time::from_seconds_rounded(b.duration_s), "blink spontaneous amplitude_uv=" + fmt("%.1f", b.amplitude_uv));
-    }
-  };
-  sim.schedule_every(block, block, Phase::eeg, [&] { generate_until(sim.now()); });
-  sim.run_until(t_end);
-  generate_until(t_end);
-  if (edf) edf->close();
+  for (const auto& r : log.records()) {
+    const auto* s = r.field("subject");
+    blinks += r.kind == "blink" && s != nullptr && std::get<std::int64_t>(*s) == static_cast<std::int64_t>(index);
+  }
 
   // ---- Metrics of this subject, from the generated signal and the log ----------------------
   SubjectResult r;
@@ -166,7 +94,7 @@ SubjectResult run_one_subject(const scenario::Scenario& sc, std::uint64_t index,
   m["samples"] = stats.samples;
   m["edf_clipped_samples"] = edf ? ordered_json(edf->samples_clipped()) : ordered_json(nullptr);
   ordered_json rms = ordered_json::object();
-  for (std::size_t c = 0; c < montage.size(); ++c) {
+  for (std::size_t c = 0; c < sc.eeg.channels.size(); ++c) {
     const double mean = stats.sum[static_cast<Eigen::Index>(c)] / static_cast<double>(stats.samples);
     const double var = stats.sum_squares[static_cast<Eigen::Index>(c)] / static_cast<double>(stats.samples) - mean * mean;
     rms[sc.eeg.channels[c]] = std::sqrt(std::max(0.0, var));

@@ -1,0 +1,194 @@
+#include "engine/run/calibration_session.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "eeg_synth/eeg_generator.hpp"
+#include "eeg_synth/montage.hpp"
+#include "engine/kernel/simulator.hpp"
+#include "engine/run/scenario_mapping.hpp"
+#include "models/decoders/preprocessor.hpp"
+
+namespace bcisim::run {
+namespace {
+
+using kernel::Phase;
+using kernel::Time;
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// The text of a cue's EDF+ annotation.
+std::string cue_annotation(const subject::Cue& c) {
+  switch (c.kind) {
+    case subject::CueKind::kGaze: return "ssvep f=" + fmt("%g", c.frequency_hz);
+    case subject::CueKind::kMotorImagery: return std::string("mi side=") + std::string(subject::to_string(c.mi_side));
+    default: return std::string(subject::to_string(c.kind));
+  }
+}
+
+}  // namespace
+
+CalibrationSession simulate_calibration_session(const scenario::Scenario& sc, std::uint64_t index, kernel::EventLog& log,
+                                                const BlockSink& blocks, const AnnotationSink& annotations) {
+  CalibrationSession session;
+  session.profile = eeg::draw_subject(eeg::PopulationParams{}, sc.subjects.population_seed, index);
+  const eeg::Montage montage = eeg::make_montage(sc.eeg.channels);
+  eeg::EegGenerator generator(montage, sc.eeg.sampling_rate, session.profile, eeg::GeneratorKey{.seed = sc.seed, .subject = index},
+                              to_generator_options(sc.eeg));
+  kernel::RandomStream order(kernel::StreamKey{.seed = sc.seed, .subject = index, .path = "protocol/order"});
+  const subject::CalibrationOptions options = to_calibration_options(sc.calibration);
+  session.cues = subject::rakshit2020_calibration(options, order);
+  session.end = subject::protocol_end(session.cues, options);
+  auto annotate = [&](Time onset, Time duration, const std::string& text) {
+    if (annotations) annotations(onset, duration, text);
+  };
+  const auto subject_field = kernel::Field("subject", static_cast<std::int64_t>(index));
+
+  kernel::Simulator sim;
+  // The scripted person follows each cue at its onset, in the perception phase: before the EEG
+  // of that instant is generated, so the brain's response starts on time.
+  for (const subject::Cue& cue : session.cues) {
+    sim.schedule(cue.onset, Phase::perception, [&, cue] {
+      std::vector<kernel::Field> fields{subject_field, {"cue", std::string(subject::to_string(cue.kind))},
+                                        {"repetition", cue.repetition}, {"duration_s", cue.duration.seconds()}};
+      if (cue.kind == subject::CueKind::kGaze) fields.emplace_back("frequency_hz", cue.frequency_hz);
+      if (cue.kind == subject::CueKind::kMotorImagery) fields.emplace_back("mi_side", std::string(subject::to_string(cue.mi_side)));
+      if (cue.kind == subject::CueKind::kTargetCrossing) fields.emplace_back("crossing_t_s", cue.event.seconds());
+      log.record(sim.now(), "protocol", "cue", std::move(fields));
+      annotate(cue.onset, cue.duration, cue_annotation(cue));
+      const Time end = cue.onset + cue.duration;
+      switch (cue.kind) {
+        case subject::CueKind::kGaze:
+          generator.start_gaze(cue.frequency_hz, cue.onset);
+          generator.stop_gaze(end);
+          break;
+        case subject::CueKind::kMotorImagery:
+          generator.start_motor_imagery(
+              cue.mi_side == subject::MiSide::kLeft ? eeg::MotorImagery::kLeftHand : eeg::MotorImagery::kRightHand, cue.onset);
+          generator.stop_motor_imagery(end);
+          break;
+        case subject::CueKind::kTargetCrossing:
+          // The crossing is an oddball the person perceives at its instant (Section V.B, last slide).
+          sim.schedule(cue.event, Phase::perception, [&, cue] {
+            log.record(sim.now(), "arm", "crossing", {subject_field, {"repetition", cue.repetition}});
+            const eeg::ErpDraw d = generator.emit_erp(eeg::ErpKind::kP300, sim.now());
+            session.erps.push_back(d);
+            log.record(sim.now(), "brain", "erp",
+                       {subject_field, {"erp", "p300"}, {"elicited", d.elicited}, {"latency_s", d.latency_s}, {"amplitude_uv", d.amplitude_uv}});
+            annotate(sim.now(), Time{},
+                     d.elicited ? "p300 latency_ms=" + fmt("%.1f", d.latency_s * 1e3) + " amplitude_uv=" + fmt("%.2f", d.amplitude_uv)
+                                : std::string("p300 missed"));
+          });
+          break;
+        default: break;
+      }
+    });
+  }
+
+  // EEG in blocks (eeg phase): every sample with time < now is generated and handed on.
+  const Time block = Time::from_seconds_rounded(sc.eeg.block_duration);
+  Eigen::MatrixXd buffer(montage.size(), std::max<std::int64_t>(1, generator.samples_until(block) + 2));
+  auto generate_until = [&](Time t) {
+    std::int64_t n = generator.samples_until(t);
+    while (n > 0) {
+      const std::int64_t m = std::min<std::int64_t>(n, buffer.cols());
+      generator.generate(m, buffer);
+      blocks(buffer.leftCols(m));
+      n -= m;
+    }
+    for (const eeg::BlinkRecord& b : generator.take_spontaneous_blinks()) {
+      log.record(b.at, "brain", "blink", {subject_field, {"spontaneous", true}, {"amplitude_uv", b.amplitude_uv}, {"duration_s", b.duration_s}});
+      annotate(b.at, Time::from_seconds_rounded(b.duration_s), "blink spontaneous amplitude_uv=" + fmt("%.1f", b.amplitude_uv));
+    }
+  };
+  sim.schedule_every(block, block, Phase::eeg, [&] { generate_until(sim.now()); });
+  sim.run_until(session.end);
+  generate_until(session.end);
+  return session;
+}
+
+CalibrationRecording record_calibration_session(const scenario::Scenario& sc, std::uint64_t index) {
+  CalibrationRecording r;
+  r.channels = sc.eeg.channels;
+  r.fs_hz = static_cast<double>(sc.eeg.sampling_rate);
+  std::vector<Eigen::MatrixXd> parts;
+  std::int64_t total = 0;
+  kernel::EventLog log;
+  r.session = simulate_calibration_session(sc, index, log, [&](const Eigen::Ref<const Eigen::MatrixXd>& b) {
+    parts.emplace_back(b);
+    total += b.cols();
+  });
+  r.data.resize(static_cast<Eigen::Index>(r.channels.size()), total);
+  std::int64_t at = 0;
+  for (const auto& p : parts) {
+    r.data.middleCols(at, p.cols()) = p;
+    at += p.cols();
+  }
+  return r;
+}
+
+std::string_view to_string(EpochFamily family) {
+  switch (family) {
+    case EpochFamily::kSsvep: return "ssvep";
+    case EpochFamily::kMi: return "mi";
+    case EpochFamily::kP300: return "p300";
+  }
+  return "?";
+}
+
+std::vector<decoders::Epoch> calibration_epochs(const CalibrationSession& session, const Eigen::MatrixXd& pre, double fs_hz,
+                                                const std::vector<double>& ssvep_frequencies_hz, EpochFamily family,
+                                                double window_s) {
+  using subject::CueKind;
+  std::vector<decoders::Epoch> epochs;
+  const double default_window = family == EpochFamily::kP300 ? 2.0 : 1.0;
+  const double w = window_s > 0 ? window_s : default_window;
+  const auto length = static_cast<std::int64_t>(std::llround(w * fs_hz));
+  auto add = [&](Time start, int label, int group) {
+    decoders::Epoch e;
+    const auto first = static_cast<std::int64_t>(std::llround(start.seconds() * fs_hz));
+    if (!decoders::cut_epoch(pre, first, length, e.data)) return;
+    e.label = label;
+    e.group = group;
+    epochs.push_back(std::move(e));
+  };
+  auto at = [](const subject::Cue& c, double s) { return c.onset + Time::from_seconds_rounded(s); };
+  for (const subject::Cue& c : session.cues) {
+    switch (family) {
+      case EpochFamily::kSsvep:
+        if (c.kind == CueKind::kGaze) {
+          int label = 0;
+          for (std::size_t i = 0; i < ssvep_frequencies_hz.size(); ++i) {
+            if (ssvep_frequencies_hz[i] == c.frequency_hz) label = static_cast<int>(i) + 1;
+          }
+          if (label == 0) throw std::logic_error("gaze at a frequency that is not among the SSVEP frequencies");
+          for (double s : {0.5, 1.5, 2.5}) add(at(c, s), label, c.repetition);
+        } else if (c.kind == CueKind::kFixation) {
+          add(at(c, 0.5), 0, c.repetition);
+        } else if (c.kind == CueKind::kMotorImagery) {
+          for (double s : {0.5, 1.5, 2.5}) add(at(c, s), 0, c.repetition);
+        }
+        break;
+      case EpochFamily::kMi:
+        if (c.kind == CueKind::kMotorImagery) {
+          for (double s : {1.0, 2.0, 3.0}) add(at(c, s), c.mi_side == subject::MiSide::kLeft ? 1 : 2, c.repetition);
+        } else if (c.kind == CueKind::kFixation) {
+          add(at(c, 0.5), 0, c.repetition);
+        } else if (c.kind == CueKind::kGaze) {
+          for (double s : {0.5, 1.5, 2.5}) add(at(c, s), 0, c.repetition);
+        }
+        break;
+      case EpochFamily::kP300:
+        if (c.kind == CueKind::kTargetCrossing) add(c.event, 1, c.repetition);
+        if (c.kind == CueKind::kNoCrossing) add(at(c, 0.5), 0, c.repetition);
+        break;
+    }
+  }
+  return epochs;
+}
+
+}  // namespace bcisim::run
