@@ -24,6 +24,14 @@ int main(int argc, char** argv) {
   synth->add_option("--set", synth_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
   synth->add_option("--out", synth_args.out_dir, "Output directory (default: results/<scenario name>)");
 
+  RunArgs evaluate_args;
+  evaluate_args.required_experiment = bcisim::scenario::Experiment::kDecoders;
+  evaluate_args.required_experiment_name = "decoders";
+  auto* evaluate = app.add_subcommand("evaluate", "Evaluate decoders offline (experiment: decoders): Tables IV, V, VIII, XIV-XVI");
+  evaluate->add_option("file", evaluate_args.scenario_file, "Scenario file (YAML)")->required();
+  evaluate->add_option("--set", evaluate_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
+  evaluate->add_option("--out", evaluate_args.out_dir, "Output directory (default: results/<scenario name>)");
+
   std::filesystem::path subjects_file;
   std::vector<std::string> subjects_sets;
   auto* subjects = app.add_subcommand("subjects", "Print the profiles of a scenario's simulated subjects");
@@ -72,6 +80,7 @@ int main(int argc, char** argv) {
 
   if (*run) return run_command(run_args);
   if (*synth) return run_command(synth_args);
+  if (*evaluate) return run_command(evaluate_args);
   if (*subjects) return subjects_command(subjects_file, subjects_sets);
   if (*validate) return validate_command(validate_file, validate_sets);
   if (*schema) return schema_command();

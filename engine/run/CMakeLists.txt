@@ -7,6 +7,8 @@ bcisim_library(bcisim_run
   plant_step_experiment.cpp
   calibration_session.cpp
   decoder_evaluation.cpp
+  decoder_catalog.cpp
+  decoders_experiment.cpp
   synth_experiment.cpp
   run_scenario.cpp)
 target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_decoders bcisim_kernel nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "engine/run/output_directory.hpp"
+#include "engine/run/decoders_experiment.hpp"
 #include "engine/run/plant_step_experiment.hpp"
 #include "engine/run/synth_experiment.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -13,6 +14,7 @@ ExperimentOutput execute(const scenario::Scenario& sc, OutputDirectory* files) {
   switch (sc.experiment) {
     case scenario::Experiment::kPlantStep: return run_plant_step(sc);
     case scenario::Experiment::kSynth: return run_synth(sc, files);
+    case scenario::Experiment::kDecoders: return run_decoders_evaluation(sc);
   }
   throw std::logic_error("unhandled experiment");
 }

@@ -58,7 +58,12 @@ class Documenter {
         "`true`, `false`");
   }
   void string(std::string_view name, std::string& value, const StringSpec& spec) {
-    row(name, spec.doc, {}, spec.required ? kRequired : code(quote_yaml(value)), "any string");
+    std::string allowed = "any string";
+    if (!spec.choices.empty()) {
+      allowed.clear();
+      for (std::string_view choice : spec.choices) allowed += (allowed.empty() ? "" : ", ") + code(std::string(choice));
+    }
+    row(name, spec.doc, {}, spec.required ? kRequired : code(quote_yaml(value)), allowed);
   }
   template <class E>
   void enumeration(std::string_view name, E& value, const EnumSpec<std::type_identity_t<E>>& spec) {

@@ -187,6 +187,15 @@ void Reader::string(std::string_view name, std::string& value, const StringSpec&
   if (node->kind != Tree::Kind::kScalar) {
     throw ScenarioError(node->origin, key_path(name), "a string", describe(*node));
   }
+  if (!spec.choices.empty()) {
+    bool known = false;
+    for (std::string_view choice : spec.choices) known = known || choice == node->scalar;
+    if (!known) {
+      std::string expected = "one of ";
+      for (std::size_t i = 0; i < spec.choices.size(); ++i) expected += std::string(i > 0 ? ", " : "") + std::string(spec.choices[i]);
+      throw ScenarioError(node->origin, key_path(name), expected, describe(*node));
+    }
+  }
   value = node->scalar;
 }
 

@@ -8,6 +8,7 @@
 
 #include "engine/scenario/analysis_config.hpp"
 #include "engine/scenario/calibration_config.hpp"
+#include "engine/scenario/decoders_config.hpp"
 #include "engine/scenario/eeg_config.hpp"
 #include "engine/scenario/plant_config.hpp"
 #include "engine/scenario/schema.hpp"
@@ -16,13 +17,15 @@
 
 namespace bcisim::scenario {
 
-enum class Experiment { kPlantStep, kSynth };
+enum class Experiment { kPlantStep, kSynth, kDecoders };
 
-inline constexpr std::array<EnumChoice<Experiment>, 2> kExperimentChoices{{
+inline constexpr std::array<EnumChoice<Experiment>, 3> kExperimentChoices{{
     {Experiment::kPlantStep, "plant_step",
      "the motor alone: voltage step response, plus the linear analysis of Section IV"},
     {Experiment::kSynth, "synth",
      "each subject's simulated EEG while following the calibration protocol; no decoder or robot (eeg.edf, events.jsonl)"},
+    {Experiment::kDecoders, "decoders",
+     "offline evaluation of the decoders on each subject's simulated calibration session (Tables IV, V, VIII, XIV-XVI)"},
 }};
 
 struct Scenario {
@@ -36,6 +39,8 @@ struct Scenario {
   EegConfig eeg;
   SubjectsConfig subjects;
   CalibrationConfig calibration;
+  DecodersConfig decoders;
+  EvaluationConfig evaluation;
 
   bool operator==(const Scenario&) const = default;
 };
@@ -57,6 +62,8 @@ void visit_fields(V& v, Scenario& c) {
   v.section("subjects", c.subjects, {.doc = "The simulated subjects, drawn from eeg_synth's population."});
   v.section("calibration", c.calibration,
             {.doc = "The calibration session of Rakshit 2020, Section V.B (the `synth` experiment's protocol)."});
+  v.section("decoders", c.decoders, {.doc = "The decoders of Rakshit 2020, Section III."});
+  v.section("evaluation", c.evaluation, {.doc = "The `decoders` experiment: offline evaluation as in Section V.E-VI."});
 }
 
 }  // namespace bcisim::scenario

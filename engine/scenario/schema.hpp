@@ -58,6 +58,7 @@ struct BoolSpec {
 };
 
 struct StringSpec {
+  std::span<const std::string_view> choices{};  // allowed values; empty: any string
   bool required = false;
   std::string_view doc{};
 };

@@ -4,6 +4,8 @@
 #include <set>
 
 #include "eeg_synth/montage.hpp"
+#include "engine/scenario/decoders_config.hpp"
+#include "models/ml/classifier_factory.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/eeg_config.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -73,4 +75,9 @@ TEST(ScenarioChannels, EveryChannelTheScenarioAcceptsIsInTheMontage) {
   std::vector<std::string> all(scenario::kChannelChoices.begin(), scenario::kChannelChoices.end());
   const eeg::Montage montage = eeg::make_montage(all);
   EXPECT_EQ(montage.size(), all.size());
+}
+
+TEST(ScenarioChoices, ClassifierNamesAreThoseOfModelsMl) {
+  const std::vector<std::string> scenario_names(scenario::kClassifierChoices.begin(), scenario::kClassifierChoices.end());
+  EXPECT_EQ(scenario_names, ml::classifier_names());
 }

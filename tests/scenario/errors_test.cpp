@@ -46,7 +46,7 @@ TEST_F(ErrorsTest, UnknownKeyFarFromEveryKeyListsTheAllowedKeys) {
   const std::string message = load_error(std::string(kMinimal) + "zzzzqqq: 1\n");
   EXPECT_EQ(message, file() +
                          ":3:1: zzzzqqq: unknown key 'zzzzqqq'; allowed here: name, description, "
-                         "seed, experiment, plant, step_response, analysis, eeg, subjects, calibration");
+                         "seed, experiment, plant, step_response, analysis, eeg, subjects, calibration, decoders, evaluation");
 }
 
 TEST_F(ErrorsTest, MisspeltRequiredKeyIsReportedAsUnknownNotMissing) {
@@ -144,7 +144,7 @@ TEST_F(ErrorsTest, NegativeSeed) {
 
 TEST_F(ErrorsTest, EnumValueNotInTheList) {
   const std::string message = load_error("name: t\nexperiment: closed_loop\n");
-  EXPECT_EQ(message, file() + ":2:13: experiment: expected one of plant_step, synth, got closed_loop");
+  EXPECT_EQ(message, file() + ":2:13: experiment: expected one of plant_step, synth, decoders, got closed_loop");
 }
 
 TEST_F(ErrorsTest, MissingRequiredKey) {
@@ -152,7 +152,7 @@ TEST_F(ErrorsTest, MissingRequiredKey) {
             file() + ":1:1: name: missing required key 'name' (expected a string)");
   EXPECT_EQ(load_error("name: t\n"),
             file() + ":1:1: experiment: missing required key 'experiment' (expected one of "
-                     "plant_step, synth)");
+                     "plant_step, synth, decoders)");
 }
 
 TEST_F(ErrorsTest, DuplicateKeyReportsTheSecondAndNamesTheFirst) {

@@ -17,6 +17,7 @@ inline constexpr std::array<std::string_view, 4> kNames{"Fz", "Cz", "Pz", "O1"};
 struct Config {
   std::vector<std::string> channels{"Cz", "Pz"};
   std::vector<std::string> tags;
+  std::string reference = "Cz";
   bool operator==(const Config&) const = default;
 };
 
@@ -25,6 +26,7 @@ void visit_fields(V& v, Config& c) {
   v.string_list("channels", c.channels,
                 {.choices = kNames, .unique = true, .min_size = 1, .max_size = 3, .doc = "Electrodes"});
   v.string_list("tags", c.tags, {.doc = "Anything"});
+  v.string("reference", c.reference, {.choices = kNames, .doc = "One electrode"});
 }
 
 namespace {
@@ -56,6 +58,13 @@ TEST_F(StringListTest, UnknownElementIsReportedAtTheElement) {
   EXPECT_EQ(load_error("channels: [Cz, C9]\n"), file() + ":1:16: channels[1]: expected one of Fz, Cz, Pz, O1, got C9");
 }
 
+TEST_F(StringListTest, StringWithChoices) {
+  EXPECT_EQ(load("reference: O1\n").reference, "O1");
+  EXPECT_EQ(load_error("reference: X1\n"), file() + ":1:12: reference: expected one of Fz, Cz, Pz, O1, got X1");
+  EXPECT_NE(document_config<Config>().find("| `reference` | One electrode |  | `\"Cz\"` | `Fz`, `Cz`, `Pz`, `O1` |"), std::string::npos)
+      << document_config<Config>();
+}
+
 TEST_F(StringListTest, DuplicateElementIsAnError) {
   EXPECT_EQ(load_error("channels: [Cz, Fz, Cz]\n"),
             file() + ":1:20: channels[2]: expected no element twice (it is element 0 too), got Cz");
@@ -71,7 +80,7 @@ TEST_F(StringListTest, ShapeErrors) {
 TEST_F(StringListTest, RoundTripAndDocs) {
   const Config c = load("channels: [O1]\ntags: ['x: y', z]\n");
   const std::string text = write_config(c);
-  EXPECT_EQ(text, "channels: [\"O1\"]\ntags: [\"x: y\", \"z\"]\n");
+  EXPECT_EQ(text, "channels: [\"O1\"]\ntags: [\"x: y\", \"z\"]\nreference: \"Cz\"\n");
   scratch_.write("r.yaml", text);
   EXPECT_EQ(load_config<Config>(scratch_.path() / "r.yaml"), c);
   const std::string md = document_config<Config>();

@@ -1,0 +1,125 @@
+#include "engine/run/decoder_catalog.hpp"
+
+#include <stdexcept>
+
+#include "models/decoders/mi_decoder.hpp"
+#include "models/decoders/p300_decoder.hpp"
+#include "models/decoders/ssvep_decoder.hpp"
+
+namespace bcisim::run {
+namespace {
+
+ml::PsoParams pso_params(const scenario::PsoConfig& c, std::int64_t features) {
+  ml::PsoParams p;
+  p.particles = static_cast<int>(c.particles);
+  p.iterations = static_cast<int>(c.iterations);
+  p.inertia = c.inertia;
+  p.c1 = c.self_confidence;
+  p.c2 = c.swarm_confidence;
+  p.delta = c.delta;
+  if (features > 0) p.fixed_count(static_cast<int>(features));
+  return p;
+}
+
+decoders::SsvepDecoderOptions ssvep_options(const scenario::Scenario& s) {
+  decoders::SsvepDecoderOptions o;
+  o.features.stimulus_hz = s.calibration.ssvep_frequencies;
+  o.features.ar_order = static_cast<int>(s.decoders.ssvep.ar_order);
+  o.features.fs_hz = static_cast<double>(s.eeg.sampling_rate);
+  o.classifier = s.decoders.ssvep.classifier;
+  o.pso = pso_params(s.decoders.pso, s.decoders.ssvep.features);
+  if (s.decoders.ssvep.features == 0) o.pso.min_features = o.pso.max_features = 0;
+  o.processing_time_s = s.decoders.ssvep.processing_time;
+  return o;
+}
+
+decoders::MiVariant mi_variant(const std::string& name) {
+  if (name == "csp") return decoders::MiVariant::kClassical;
+  if (name == "fbcsp") return decoders::MiVariant::kFilterBank;
+  return decoders::MiVariant::kMagnitudePhase;
+}
+
+decoders::MiDecoderOptions mi_options(const scenario::Scenario& s) {
+  decoders::MiDecoderOptions o;
+  o.variant = mi_variant(s.decoders.mi.variant);
+  o.csp_pairs = static_cast<int>(s.decoders.mi.csp_pairs);
+  o.analysis_s = s.decoders.mi.analysis_window;
+  o.classifier = s.decoders.mi.classifier;
+  o.processing_time_s = s.decoders.mi.processing_time;
+  return o;
+}
+
+decoders::P300DecoderOptions p300_options(const scenario::Scenario& s) {
+  decoders::P300DecoderOptions o;
+  o.fs_hz = static_cast<double>(s.eeg.sampling_rate);
+  o.use_pso = s.decoders.p300.features > 0;
+  o.pso_features = static_cast<int>(s.decoders.p300.features);
+  o.pso = pso_params(s.decoders.pso, 0);
+  o.classifier = s.decoders.p300.classifier;
+  o.processing_time_s = s.decoders.p300.processing_time;
+  return o;
+}
+
+template <class D, class O>
+DecoderFactory factory(O options) {
+  return [options] { return std::make_unique<D>(options); };
+}
+
+}  // namespace
+
+DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, const std::string& family) {
+  DecoderFamilyPlan plan;
+  plan.key = family;
+  if (family == "ssvep") {
+    plan.epochs = EpochFamily::kSsvep;
+    plan.paper_ca_percent = 95.9;
+    const auto base = ssvep_options(s);
+    plan.configured = factory<decoders::SsvepDecoder>(base);
+    // Table XIV columns: LSVM, QDA, LDA, k-NN, BPNN.
+    for (const auto& [label, name] : std::vector<std::pair<std::string, std::string>>{
+             {"LSVM", "linear_svm"}, {"QDA", "qda"}, {"LDA", "lda"}, {"k-NN", "knn"}, {"BPNN", "mlp"}}) {
+      auto o = base;
+      o.classifier = name;
+      plan.classifiers.push_back({label, factory<decoders::SsvepDecoder>(o)});
+    }
+  } else if (family == "mi") {
+    plan.epochs = EpochFamily::kMi;
+    plan.paper_ca_percent = 98.1;
+    const auto base = mi_options(s);
+    plan.configured = factory<decoders::MiDecoder>(base);
+    // Table XV columns: RBF-SVM, LSVM, QDA, LDA, k-NN.
+    for (const auto& [label, name] : std::vector<std::pair<std::string, std::string>>{
+             {"RBF-SVM", "svc"}, {"LSVM", "linear_svm"}, {"QDA", "qda"}, {"LDA", "lda"}, {"k-NN", "knn"}}) {
+      auto o = base;
+      o.classifier = name;
+      plan.classifiers.push_back({label, factory<decoders::MiDecoder>(o)});
+    }
+    // Table IV rows.
+    for (const auto& [label, variant, name] : std::vector<std::tuple<std::string, decoders::MiVariant, std::string>>{
+             {"Classical CSP + RBF-SVM", decoders::MiVariant::kClassical, "svc"},
+             {"FBCSP + LDA", decoders::MiVariant::kFilterBank, "lda"},
+             {"MPCSP + RBF-SVM", decoders::MiVariant::kMagnitudePhase, "svc"}}) {
+      auto o = base;
+      o.variant = variant;
+      o.classifier = name;
+      plan.csp_variants.push_back({label, factory<decoders::MiDecoder>(o)});
+    }
+  } else if (family == "p300") {
+    plan.epochs = EpochFamily::kP300;
+    plan.paper_ca_percent = 93.3;
+    const auto base = p300_options(s);
+    plan.configured = factory<decoders::P300Decoder>(base);
+    // Table XVI columns: LSVM, QDA, LDA, k-NN, BPNN.
+    for (const auto& [label, name] : std::vector<std::pair<std::string, std::string>>{
+             {"LSVM", "linear_svm"}, {"QDA", "qda"}, {"LDA", "lda"}, {"k-NN", "knn"}, {"BPNN", "mlp"}}) {
+      auto o = base;
+      o.classifier = name;
+      plan.classifiers.push_back({label, factory<decoders::P300Decoder>(o)});
+    }
+  } else {
+    throw std::invalid_argument("unknown decoder family " + family);
+  }
+  return plan;
+}
+
+}  // namespace bcisim::run

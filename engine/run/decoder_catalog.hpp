@@ -1,0 +1,30 @@
+#pragma once
+// Scenario -> decoder factories: the configured decoder of each family, its classifier variants
+// (the columns of Tables XIV-XVI, in the paper's order) and the CSP variants of Table IV.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/run/calibration_session.hpp"
+#include "engine/run/decoder_evaluation.hpp"
+#include "engine/scenario/scenario_config.hpp"
+
+namespace bcisim::run {
+
+struct NamedFactory {
+  std::string name;  // as printed in the tables ("LSVM", "RBF-SVM", ...)
+  DecoderFactory make;
+};
+
+struct DecoderFamilyPlan {
+  std::string key;  // "ssvep", "mi", "p300" (metrics.json keys)
+  EpochFamily epochs;
+  DecoderFactory configured;                // the scenario's decoder
+  std::vector<NamedFactory> classifiers;    // Table XIV / XV / XVI columns
+  std::vector<NamedFactory> csp_variants;   // Table IV rows (mi only)
+  double paper_ca_percent = 0.0;            // Table V average, for side-by-side printing
+};
+
+DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& scenario, const std::string& family);
+
+}  // namespace bcisim::run

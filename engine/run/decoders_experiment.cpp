@@ -1,0 +1,249 @@
+#include "engine/run/decoders_experiment.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "engine/run/calibration_session.hpp"
+#include "engine/run/decoder_catalog.hpp"
+#include "engine/run/decoder_evaluation.hpp"
+#include "models/decoders/preprocessor.hpp"
+#include "models/ml/friedman_test.hpp"
+
+namespace bcisim::run {
+namespace {
+
+using nlohmann::ordered_json;
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double sd_of(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean_of(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+ordered_json result_json(const EvaluationResult& r) {
+  return {{"ca", r.ca_percent}, {"ca_fold_sd", r.ca_fold_sd}, {"tpr", r.tpr}, {"fpr", r.fpr}, {"kappa", r.kappa}};
+}
+
+// Accumulates one family over the subjects.
+struct FamilyTotals {
+  DecoderFamilyPlan plan;
+  std::vector<double> ca, ca_sd, tpr, fpr, kappa, cv_ca;
+  ordered_json per_subject = ordered_json::array();
+  Eigen::MatrixXd classifier_ca;  // subjects x classifiers
+  std::vector<std::vector<double>> variant_ca, variant_kappa;  // per variant, per subject
+  double time_s = 0.0;
+};
+
+}  // namespace
+
+ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc) {
+  ExperimentOutput out;
+  const auto& ev = sc.evaluation;
+  const int repetitions = static_cast<int>(sc.calibration.repetitions);
+  const int instances = static_cast<int>(ev.instances);
+  if (repetitions < instances) throw std::invalid_argument("evaluation.instances exceeds calibration.repetitions");
+  const auto n_subjects = static_cast<Eigen::Index>(sc.subjects.count);
+
+  std::vector<FamilyTotals> families;
+  for (const std::string& key : ev.decoders) {
+    FamilyTotals t;
+    t.plan = decoder_family_plan(sc, key);
+    t.classifier_ca = Eigen::MatrixXd::Zero(n_subjects, static_cast<Eigen::Index>(t.plan.classifiers.size()));
+    t.variant_ca.resize(t.plan.csp_variants.size());
+    t.variant_kappa.resize(t.plan.csp_variants.size());
+    t.time_s = t.plan.configured()->processing_time_s();
+    families.push_back(std::move(t));
+  }
+  out.trials_csv = "subject,decoder,evaluation,ca_pct,ca_fold_sd,kappa,tpr,fpr\n";
+  auto csv_row = [&](std::uint64_t subject, const std::string& decoder, const std::string& evaluation, const EvaluationResult& r) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%llu,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g\n", static_cast<unsigned long long>(subject), decoder.c_str(),
+                  evaluation.c_str(), r.ca_percent, r.ca_fold_sd, r.kappa, r.tpr, r.fpr);
+    out.trials_csv += buf;
+  };
+
+  for (Eigen::Index si = 0; si < n_subjects; ++si) {
+    const auto subject = static_cast<std::uint64_t>(sc.subjects.first + si);
+    const CalibrationRecording rec = record_calibration_session(sc, subject);
+    out.events.record(rec.session.end, "evaluation", "subject_recorded",
+                      {{"subject", static_cast<std::int64_t>(subject)}, {"samples", static_cast<std::int64_t>(rec.data.cols())}});
+    for (FamilyTotals& t : families) {
+      const auto decoder = t.plan.configured();
+      const Eigen::MatrixXd pre = decoders::preprocess_offline(decoder->preprocess(), rec.data, rec.channels, rec.fs_hz);
+      const std::vector<decoders::Epoch> epochs =
+          calibration_epochs(rec.session, pre, rec.fs_hz, sc.calibration.ssvep_frequencies, t.plan.epochs);
+      auto stream = [&](const std::string& what) {
+        return kernel::RandomStream(kernel::StreamKey{.seed = sc.seed, .subject = subject, .path = "evaluate/" + t.plan.key + "/" + what});
+      };
+      auto rng = stream("instances");
+      const EvaluationResult main = evaluate_by_instances(t.plan.configured, epochs, instances, repetitions, rng);
+      csv_row(subject, t.plan.key, "instances", main);
+      ordered_json sj;
+      sj["subject"] = subject;
+      sj["epochs"] = epochs.size();
+      const ordered_json main_json = result_json(main);
+      for (const auto& [k, v] : main_json.items()) sj[k] = v;
+      sj["fold_ca"] = main.fold_ca_percent;
+      t.ca.push_back(main.ca_percent);
+      t.ca_sd.push_back(main.ca_fold_sd);
+      t.tpr.push_back(main.tpr);
+      t.fpr.push_back(main.fpr);
+      t.kappa.push_back(main.kappa);
+      if (ev.k_folds >= 2) {
+        auto krng = stream("k_fold");
+        const EvaluationResult kf = evaluate_k_fold(t.plan.configured, epochs, static_cast<int>(ev.k_folds), krng);
+        csv_row(subject, t.plan.key, std::to_string(ev.k_folds) + "_fold", kf);
+        sj["k_fold_ca"] = kf.ca_percent;
+        t.cv_ca.push_back(kf.ca_percent);
+      }
+      if (ev.compare_classifiers) {
+        ordered_json cls;
+        for (std::size_t c = 0; c < t.plan.classifiers.size(); ++c) {
+          auto crng = stream("classifier/" + t.plan.classifiers[c].name);
+          const EvaluationResult r = evaluate_by_instances(t.plan.classifiers[c].make, epochs, instances, repetitions, crng);
+          csv_row(subject, t.plan.key, "classifier:" + t.plan.classifiers[c].name, r);
+          t.classifier_ca(si, static_cast<Eigen::Index>(c)) = r.ca_percent;
+          cls[t.plan.classifiers[c].name] = r.ca_percent;
+        }
+        sj["classifier_ca"] = cls;
+      }
+      if (ev.compare_csp) {
+        for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
+          auto vrng = stream("variant/" + t.plan.csp_variants[v].name);
+          const EvaluationResult r = evaluate_by_instances(t.plan.csp_variants[v].make, epochs, instances, repetitions, vrng);
+          csv_row(subject, t.plan.key, "variant:" + t.plan.csp_variants[v].name, r);
+          t.variant_ca[v].push_back(r.ca_percent);
+          t.variant_kappa[v].push_back(r.kappa);
+        }
+      }
+      t.per_subject.push_back(std::move(sj));
+    }
+  }
+
+  // ---- metrics.json and the tables -----------------------------------------------------------
+  out.metrics["scenario"] = sc.name;
+  out.metrics["experiment"] = "decoders";
+  out.metrics["seed"] = sc.seed;
+  out.metrics["subjects"] = sc.subjects.count;
+  out.metrics["instances"] = instances;
+  out.metrics["repetitions"] = repetitions;
+  std::string& s = out.summary;
+  s += sc.name + " (decoders), seed " + std::to_string(sc.seed) + ": " + std::to_string(sc.subjects.count) + " subjects, " +
+       std::to_string(repetitions) + " calibration repetitions, " + std::to_string(instances) + " instances (train 6, test 1, rotated)\n";
+  s += "\nTable V: per decoder, mean over subjects (pooled test folds); time = modelled processing time\n";
+  s += "  decoder   CA %   (paper)  SD over folds  TPR    FPR    kappa  time s";
+  if (ev.k_folds >= 2) s += "   " + std::to_string(ev.k_folds) + "-fold CA %";
+  s += "\n";
+  for (FamilyTotals& t : families) {
+    ordered_json f;
+    f["ca"] = mean_of(t.ca);
+    f["ca_sd_over_subjects"] = sd_of(t.ca);
+    f["ca_fold_sd"] = mean_of(t.ca_sd);
+    f["tpr"] = mean_of(t.tpr);
+    f["fpr"] = mean_of(t.fpr);
+    f["kappa"] = mean_of(t.kappa);
+    f["time_s"] = t.time_s;
+    if (!t.cv_ca.empty()) f["k_fold_ca"] = mean_of(t.cv_ca);
+    f["paper_ca"] = t.plan.paper_ca_percent;
+    f["per_subject"] = t.per_subject;
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-7s %6.1f  (%4.1f)   %6.2f        %5.2f  %5.2f  %5.2f  %5.3f", t.plan.key.c_str(), mean_of(t.ca),
+                  t.plan.paper_ca_percent, mean_of(t.ca_sd), mean_of(t.tpr), mean_of(t.fpr), mean_of(t.kappa), t.time_s);
+    s += line;
+    if (!t.cv_ca.empty()) s += "   " + fmt("%6.1f", mean_of(t.cv_ca));
+    s += "\n";
+    if (ev.compare_classifiers && !t.plan.classifiers.empty() && n_subjects >= 2) {
+      const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
+      ordered_json table;
+      std::vector<std::string> names;
+      for (const auto& c : t.plan.classifiers) names.push_back(c.name);
+      table["classifiers"] = names;
+      std::vector<double> mean_ca, rank_sums;
+      for (Eigen::Index c = 0; c < t.classifier_ca.cols(); ++c) {
+        mean_ca.push_back(t.classifier_ca.col(c).mean());
+        rank_sums.push_back(fr.rank_sums[c]);
+      }
+      table["mean_ca"] = mean_ca;
+      table["rank_sums"] = rank_sums;
+      table["friedman_chi2"] = fr.statistic;
+      table["critical_value"] = fr.critical_value;
+      table["reject_null"] = fr.reject_null;
+      f["classifier_comparison"] = table;
+    }
+    if (!t.plan.csp_variants.empty() && ev.compare_csp) {
+      ordered_json variants = ordered_json::array();
+      for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
+        variants.push_back({{"variant", t.plan.csp_variants[v].name}, {"ca", mean_of(t.variant_ca[v])}, {"kappa", mean_of(t.variant_kappa[v])}});
+      }
+      f["csp_variants"] = variants;
+    }
+    out.metrics[t.plan.key] = f;
+  }
+  // Table V per subject.
+  for (FamilyTotals& t : families) {
+    s += "\nTable V, " + t.plan.key + ", per subject: CA % (+- SD over the " + std::to_string(instances) + " folds), TPR, FPR, kappa\n";
+    for (std::size_t i = 0; i < t.ca.size(); ++i) {
+      char line[160];
+      std::snprintf(line, sizeof line, "  s%-3lld %6.1f (+- %5.2f)  %5.2f  %5.2f  %5.2f\n", static_cast<long long>(sc.subjects.first) + static_cast<long long>(i),
+                    t.ca[i], t.ca_sd[i], t.tpr[i], t.fpr[i], t.kappa[i]);
+      s += line;
+    }
+  }
+  // Table IV.
+  for (FamilyTotals& t : families) {
+    if (t.plan.csp_variants.empty() || !ev.compare_csp) continue;
+    s += "\nTable IV: CSP variants (mean over subjects)     CA %   kappa   (paper: 94.1/0.89, 97.3/0.86, 98.6/0.92)\n";
+    for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
+      char line[160];
+      std::snprintf(line, sizeof line, "  %-40s %6.1f  %5.2f\n", t.plan.csp_variants[v].name.c_str(), mean_of(t.variant_ca[v]),
+                    mean_of(t.variant_kappa[v]));
+      s += line;
+    }
+    s += "  (training time: see the decoder benchmarks in tests/bench; a run reads no clock)\n";
+  }
+  // Tables XIV-XVI and VIII.
+  if (ev.compare_classifiers && n_subjects >= 2) {
+    const char* table_names[] = {"XIV", "XV", "XVI"};
+    for (FamilyTotals& t : families) {
+      const std::size_t idx = t.plan.key == "ssvep" ? 0 : (t.plan.key == "mi" ? 1 : 2);
+      const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
+      s += "\nTable " + std::string(table_names[idx]) + ": " + t.plan.key + " classifiers, CA % (rank) per subject\n  sub ";
+      for (const auto& c : t.plan.classifiers) {
+        char cell[32];
+        std::snprintf(cell, sizeof cell, "%-14s", c.name.c_str());
+        s += cell;
+      }
+      s += "\n";
+      for (Eigen::Index i = 0; i < t.classifier_ca.rows(); ++i) {
+        s += "  s" + std::to_string(sc.subjects.first + i) + (sc.subjects.first + i < 10 ? "  " : " ");
+        for (Eigen::Index c = 0; c < t.classifier_ca.cols(); ++c) {
+          s += fmt("%5.1f", t.classifier_ca(i, c)) + " (" + fmt("%3.1f", fr.ranks(i, c)) + ")   ";
+        }
+        s += "\n";
+      }
+      s += "  rank sums ";
+      for (Eigen::Index c = 0; c < fr.rank_sums.size(); ++c) s += fmt("%-14.1f", fr.rank_sums[c]);
+      s += "\n  Table VIII: chi2_F = " + fmt("%.2f", fr.statistic) + " vs chi2(" + std::to_string(t.classifier_ca.cols() - 1) +
+           ", 0.95) = " + fmt("%.2f", fr.critical_value) + ": null hypothesis " + (fr.reject_null ? "rejected" : "not rejected") + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace bcisim::run

@@ -1,0 +1,53 @@
+// The decoders experiment (bcisim evaluate) on a small configuration: the metrics it promises
+// exist, are in range, and are reproducible. Accuracy figures are measured by the full scenario
+// (scenarios/rakshit2020_decoders.yaml), not asserted here.
+#include <gtest/gtest.h>
+
+#include "engine/run/run_scenario.hpp"
+#include "engine/scenario/scenario.hpp"
+
+using namespace bcisim;
+
+namespace {
+scenario::Scenario small(const std::vector<std::string>& extra) {
+  std::vector<std::string> sets{"subjects.count=2", "calibration.repetitions=7", "evaluation.k_folds=0",
+                                "evaluation.compare_classifiers=false", "evaluation.compare_csp=false"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return scenario::load_scenario(std::string(BCISIM_SOURCE_DIR) + "/scenarios/rakshit2020_decoders.yaml", sets);
+}
+}  // namespace
+
+TEST(DecodersExperiment, ReportsEveryMetricPerDecoderAndSubject) {
+  const run::ExperimentOutput out = run::execute(small({}));
+  for (const char* key : {"ssvep", "mi", "p300"}) {
+    ASSERT_TRUE(out.metrics.contains(key)) << key;
+    const auto& f = out.metrics[key];
+    for (const char* m : {"ca", "tpr", "fpr", "kappa", "time_s"}) ASSERT_TRUE(f.contains(m)) << key << "." << m;
+    EXPECT_GE(f["ca"].get<double>(), 0.0);
+    EXPECT_LE(f["ca"].get<double>(), 100.0);
+    EXPECT_GE(f["tpr"].get<double>(), 0.0);
+    EXPECT_LE(f["fpr"].get<double>(), 1.0);
+    EXPECT_EQ(f["per_subject"].size(), 2u);
+    EXPECT_EQ(f["per_subject"][0]["fold_ca"].size(), 7u);
+  }
+  EXPECT_DOUBLE_EQ(out.metrics["ssvep"]["time_s"].get<double>(), 0.091);  // Table V, modelled
+  EXPECT_EQ(std::count(out.trials_csv.begin(), out.trials_csv.end(), '\n'), 1 + 3 * 2);
+}
+
+TEST(DecodersExperiment, SameSeedSameMetrics) {
+  const auto a = run::execute(small({"evaluation.decoders=[p300]"}));
+  const auto b = run::execute(small({"evaluation.decoders=[p300]"}));
+  EXPECT_EQ(a.metrics.dump(), b.metrics.dump());
+  EXPECT_EQ(a.trials_csv, b.trials_csv);
+}
+
+TEST(DecodersExperiment, ClassifierComparisonGivesRanksAndFriedman) {
+  const auto out = run::execute(small({"evaluation.decoders=[p300]", "evaluation.compare_classifiers=true"}));
+  const auto& t = out.metrics["p300"]["classifier_comparison"];
+  EXPECT_EQ(t["classifiers"].size(), 5u);
+  double rank_total = 0;
+  for (const auto& r : t["rank_sums"]) rank_total += r.get<double>();
+  EXPECT_DOUBLE_EQ(rank_total, 2 * (1 + 2 + 3 + 4 + 5));  // N k (k+1) / 2
+  EXPECT_NEAR(t["critical_value"].get<double>(), 9.4877, 1e-3);
+  EXPECT_NE(out.summary.find("Table XVI"), std::string::npos);
+}
