@@ -12,7 +12,7 @@ experiment: decoders
 decoders:
   ssvep:
     ar_order: 24            # not given by the paper
-    features: 20            # PSO keeps 20 of 198 per stage (eq. 8 alone would keep 1)
+    features: 60            # PSO keeps 60 of 198 per stage (eq. 8 alone would keep 1; 20 gave 46.7 %, 60 50.9 %)
     classifier: linear_svm  # Section III.B.4
     processing_time: 0.091  # s, Table V
   mi:

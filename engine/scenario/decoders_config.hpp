@@ -37,7 +37,7 @@ void visit_fields(V& v, PsoConfig& c) {
 
 struct SsvepDecoderConfig {
   std::int64_t ar_order = 24;
-  std::int64_t features = 20;
+  std::int64_t features = 60;
   std::string classifier = "linear_svm";
   double processing_time = 0.091;
   bool operator==(const SsvepDecoderConfig&) const = default;

@@ -203,3 +203,20 @@ TEST(CliSynth, SubjectsPrintsEveryProfileParameterPerSubject) {
   EXPECT_NE(r.output.find("s2"), std::string::npos);
   EXPECT_EQ(run_cli("subjects " + kCalibration + " --set subjects.count=0").exit_code, 2);
 }
+
+TEST(CliEvaluate, WritesTheDecoderMetricsAndRefusesOtherExperiments) {
+  Scratch s("evaluate");
+  const std::string file = std::string(BCISIM_SOURCE_DIR) + "/scenarios/rakshit2020_decoders.yaml";
+  const Result r = run_cli("evaluate " + file +
+                           " --set subjects.count=1 --set calibration.repetitions=7 --set evaluation.k_folds=0"
+                           " --set evaluation.compare_classifiers=false --set evaluation.compare_csp=false"
+                           " --set evaluation.decoders=[p300] --out " + (s.dir() / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Table V"), std::string::npos) << r.output;
+  const std::string metrics = slurp(s.dir() / "o" / "metrics.json");
+  for (const char* key : {"\"p300\"", "\"ca\"", "\"tpr\"", "\"fpr\"", "\"kappa\"", "\"time_s\"", "\"per_subject\""}) {
+    EXPECT_NE(metrics.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(run_cli("evaluate " + kCalibration + " --out " + (s.dir() / "x").string()).exit_code, 2);
+  EXPECT_FALSE(fs::exists(s.dir() / "x"));
+}
