@@ -10,27 +10,28 @@ int main(int argc, char** argv) {
   CLI::App app{"bcisim: deterministic discrete-event testbed for hybrid BCIs driving robot arms"};
   app.require_subcommand(1);
 
+  // run, and the commands bound to one experiment (synth, evaluate), take the same arguments.
+  auto add_run_command = [&app](const char* name, const char* help, RunArgs& args) {
+    auto* cmd = app.add_subcommand(name, help);
+    cmd->add_option("file", args.scenario_file, "Scenario file (YAML)")->required();
+    cmd->add_option("--set", args.set_overrides, "Override a key: --set key.path=value (repeatable)");
+    cmd->add_option("--out", args.out_dir, "Output directory (default: results/<scenario name>)");
+    return cmd;
+  };
   RunArgs run_args;
-  auto* run = app.add_subcommand("run", "Run a scenario file and write its output directory");
-  run->add_option("file", run_args.scenario_file, "Scenario file (YAML)")->required();
-  run->add_option("--set", run_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
-  run->add_option("--out", run_args.out_dir, "Output directory (default: results/<scenario name>)");
+  auto* run = add_run_command("run", "Run a scenario file and write its output directory", run_args);
 
   RunArgs synth_args;
   synth_args.required_experiment = bcisim::scenario::Experiment::kSynth;
   synth_args.required_experiment_name = "synth";
-  auto* synth = app.add_subcommand("synth", "Run a scripted protocol (experiment: synth) without decoder or robot: eeg.edf per subject, events.jsonl");
-  synth->add_option("file", synth_args.scenario_file, "Scenario file (YAML)")->required();
-  synth->add_option("--set", synth_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
-  synth->add_option("--out", synth_args.out_dir, "Output directory (default: results/<scenario name>)");
+  auto* synth = add_run_command(
+      "synth", "Run a scripted protocol (experiment: synth) without decoder or robot: eeg.edf per subject, events.jsonl", synth_args);
 
   RunArgs evaluate_args;
   evaluate_args.required_experiment = bcisim::scenario::Experiment::kDecoders;
   evaluate_args.required_experiment_name = "decoders";
-  auto* evaluate = app.add_subcommand("evaluate", "Evaluate decoders offline (experiment: decoders): Tables IV, V, VIII, XIV-XVI");
-  evaluate->add_option("file", evaluate_args.scenario_file, "Scenario file (YAML)")->required();
-  evaluate->add_option("--set", evaluate_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
-  evaluate->add_option("--out", evaluate_args.out_dir, "Output directory (default: results/<scenario name>)");
+  auto* evaluate =
+      add_run_command("evaluate", "Evaluate decoders offline (experiment: decoders): Tables IV, V, VIII, XIV-XVI", evaluate_args);
 
   std::filesystem::path subjects_file;
   std::vector<std::string> subjects_sets;

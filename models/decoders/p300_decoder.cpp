@@ -29,28 +29,6 @@ dsp::BandType band_type_from(const std::string& s) {
   throw std::invalid_argument("P300 decoder: unknown band type '" + s + "'");
 }
 
-nlohmann::json pso_to_json(const ml::PsoParams& p) {
-  return {{"encoding", p.encoding == ml::PsoEncoding::kSigmoid ? "sigmoid" : "threshold"},
-          {"particles", p.particles}, {"iterations", p.iterations}, {"inertia", p.inertia},
-          {"c1", p.c1}, {"c2", p.c2}, {"v_max", p.v_max}, {"delta", p.delta},
-          {"min_features", p.min_features}, {"max_features", p.max_features}};
-}
-
-ml::PsoParams pso_from_json(const nlohmann::json& j) {
-  ml::PsoParams p;
-  p.encoding = j.at("encoding").get<std::string>() == "sigmoid" ? ml::PsoEncoding::kSigmoid : ml::PsoEncoding::kThreshold;
-  p.particles = j.at("particles").get<int>();
-  p.iterations = j.at("iterations").get<int>();
-  p.inertia = j.at("inertia").get<double>();
-  p.c1 = j.at("c1").get<double>();
-  p.c2 = j.at("c2").get<double>();
-  p.v_max = j.at("v_max").get<double>();
-  p.delta = j.at("delta").get<double>();
-  p.min_features = j.at("min_features").get<int>();
-  p.max_features = j.at("max_features").get<int>();
-  return p;
-}
-
 std::unique_ptr<ml::Classifier> make_final_stage(const P300DecoderOptions& o) {
   if (o.classifier == ml::LinearSvm::kName) {
     ml::LinearSvmParams p;
@@ -78,7 +56,7 @@ nlohmann::json to_json(const P300DecoderOptions& o) {
           {"feature_kind", o.feature_kind == P300DecoderOptions::FeatureKind::kAar ? "aar" : "waveform_blocks"},
           {"use_pso", o.use_pso},
           {"pso_features", o.pso_features},
-          {"pso", pso_to_json(o.pso)},
+          {"pso", ml::to_json(o.pso)},
           {"classifier", o.classifier},
           {"linear_svm_c", o.linear_svm_c},
           {"decision_threshold", o.decision_threshold},
@@ -99,7 +77,7 @@ P300DecoderOptions p300_decoder_options_from_json(const nlohmann::json& j) {
   o.feature_kind = kind == "aar" ? P300DecoderOptions::FeatureKind::kAar : P300DecoderOptions::FeatureKind::kWaveformBlocks;
   o.use_pso = j.at("use_pso").get<bool>();
   o.pso_features = j.at("pso_features").get<int>();
-  o.pso = pso_from_json(j.at("pso"));
+  o.pso = ml::pso_params_from_json(j.at("pso"));
   o.classifier = j.at("classifier").get<std::string>();
   o.linear_svm_c = j.at("linear_svm_c").get<double>();
   o.decision_threshold = j.at("decision_threshold").get<double>();

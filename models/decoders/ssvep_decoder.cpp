@@ -36,28 +36,6 @@ std::unique_ptr<ml::Classifier> make_stage_classifier(const SsvepDecoderOptions&
   return ml::make_classifier(o.classifier);
 }
 
-nlohmann::json pso_to_json(const ml::PsoParams& p) {
-  return {{"encoding", p.encoding == ml::PsoEncoding::kSigmoid ? "sigmoid" : "threshold"},
-          {"particles", p.particles}, {"iterations", p.iterations}, {"inertia", p.inertia},
-          {"c1", p.c1}, {"c2", p.c2}, {"v_max", p.v_max}, {"delta", p.delta},
-          {"min_features", p.min_features}, {"max_features", p.max_features}};
-}
-
-ml::PsoParams pso_from_json(const nlohmann::json& j) {
-  ml::PsoParams p;
-  p.encoding = j.at("encoding").get<std::string>() == "sigmoid" ? ml::PsoEncoding::kSigmoid : ml::PsoEncoding::kThreshold;
-  p.particles = j.at("particles").get<int>();
-  p.iterations = j.at("iterations").get<int>();
-  p.inertia = j.at("inertia").get<double>();
-  p.c1 = j.at("c1").get<double>();
-  p.c2 = j.at("c2").get<double>();
-  p.v_max = j.at("v_max").get<double>();
-  p.delta = j.at("delta").get<double>();
-  p.min_features = j.at("min_features").get<int>();
-  p.max_features = j.at("max_features").get<int>();
-  return p;
-}
-
 }  // namespace
 
 SsvepDecoder::SsvepDecoder() { update_spec(); }
@@ -173,7 +151,7 @@ nlohmann::json SsvepDecoder::to_json() const {
                   {"channels", options_.channels}, {"low_hz", options_.low_hz}, {"high_hz", options_.high_hz},
                   {"window_s", options_.window_s}, {"classifier", options_.classifier},
                   {"svm_c", options_.svm_c}, {"qda_reg_param", options_.qda_reg_param},
-                  {"pso", pso_to_json(options_.pso)}, {"processing_time_s", options_.processing_time_s}};
+                  {"pso", ml::to_json(options_.pso)}, {"processing_time_s", options_.processing_time_s}};
   j["window_samples"] = window_samples_;
   j["channel_count"] = channels_;
   nlohmann::json stages = nlohmann::json::array();
@@ -204,7 +182,7 @@ void SsvepDecoder::load_json(const nlohmann::json& j) {
   opt.classifier = o.at("classifier").get<std::string>();
   opt.svm_c = o.at("svm_c").get<double>();
   opt.qda_reg_param = o.at("qda_reg_param").get<double>();
-  opt.pso = pso_from_json(o.at("pso"));
+  opt.pso = ml::pso_params_from_json(o.at("pso"));
   opt.processing_time_s = o.at("processing_time_s").get<double>();
 
   std::array<Stage, kStages> stages;

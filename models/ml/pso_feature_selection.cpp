@@ -238,4 +238,26 @@ PsoResult exact_fixed_count_optimum(const FeatureDistanceSums& sums, int min_fea
   return best;
 }
 
+nlohmann::json to_json(const PsoParams& p) {
+  return {{"encoding", p.encoding == PsoEncoding::kSigmoid ? "sigmoid" : "threshold"},
+          {"particles", p.particles}, {"iterations", p.iterations}, {"inertia", p.inertia},
+          {"c1", p.c1}, {"c2", p.c2}, {"v_max", p.v_max}, {"delta", p.delta},
+          {"min_features", p.min_features}, {"max_features", p.max_features}};
+}
+
+PsoParams pso_params_from_json(const nlohmann::json& j) {
+  PsoParams p;
+  p.encoding = j.at("encoding").get<std::string>() == "sigmoid" ? PsoEncoding::kSigmoid : PsoEncoding::kThreshold;
+  p.particles = j.at("particles").get<int>();
+  p.iterations = j.at("iterations").get<int>();
+  p.inertia = j.at("inertia").get<double>();
+  p.c1 = j.at("c1").get<double>();
+  p.c2 = j.at("c2").get<double>();
+  p.v_max = j.at("v_max").get<double>();
+  p.delta = j.at("delta").get<double>();
+  p.min_features = j.at("min_features").get<int>();
+  p.max_features = j.at("max_features").get<int>();
+  return p;
+}
+
 }  // namespace bcisim::ml

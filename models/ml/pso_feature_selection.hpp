@@ -40,6 +40,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
 
 #include "engine/kernel/random.hpp"
 #include "models/ml/classifier.hpp"
@@ -68,6 +69,10 @@ struct PsoParams {
     return *this;
   }
 };
+
+// PSO parameters as JSON (saved with the models of the decoders that use PSO), and back.
+nlohmann::json to_json(const PsoParams& params);
+PsoParams pso_params_from_json(const nlohmann::json& j);
 
 // Per-feature pair-distance sums of eq. (5) and (6).
 struct FeatureDistanceSums {

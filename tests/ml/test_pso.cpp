@@ -172,3 +172,27 @@ TEST(PsoFeatureSelection, RejectsBadRanges) {
 
 }  // namespace
 }  // namespace bcisim::ml
+
+TEST(PsoParamsJson, RoundTripsEveryField) {
+  bcisim::ml::PsoParams p;
+  p.encoding = bcisim::ml::PsoEncoding::kThreshold;
+  p.particles = 17;
+  p.iterations = 33;
+  p.inertia = 0.7298;
+  p.c1 = 1.4962;
+  p.c2 = 1.5;
+  p.v_max = 3.0;
+  p.delta = 1e-7;
+  p.fixed_count(12);
+  const bcisim::ml::PsoParams q = bcisim::ml::pso_params_from_json(bcisim::ml::to_json(p));
+  EXPECT_EQ(q.encoding, p.encoding);
+  EXPECT_EQ(q.particles, 17);
+  EXPECT_EQ(q.iterations, 33);
+  EXPECT_EQ(q.inertia, 0.7298);
+  EXPECT_EQ(q.c1, 1.4962);
+  EXPECT_EQ(q.c2, 1.5);
+  EXPECT_EQ(q.v_max, 3.0);
+  EXPECT_EQ(q.delta, 1e-7);
+  EXPECT_EQ(q.min_features, 12);
+  EXPECT_EQ(q.max_features, 12);
+}
