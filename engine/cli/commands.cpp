@@ -1,6 +1,9 @@
 #include "engine/cli/commands.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <complex>
 #include <cstdio>
 #include <iostream>
@@ -48,6 +51,17 @@ scenario::Coefficients parse_coefficients(const std::string& s) {
   return s == "rounded_eq20" ? scenario::Coefficients::kRoundedEq20 : scenario::Coefficients::kExact;
 }
 
+// Progress on stderr when it is a terminal and CI is not set (quiet in CI and in pipes).
+run::Progress terminal_progress() {
+  if (!isatty(STDERR_FILENO) || std::getenv("CI") != nullptr) return {};
+  return [](std::string_view what, std::int64_t done, std::int64_t total) {
+    std::fprintf(stderr, "\r%.*s %lld/%lld", static_cast<int>(what.size()), what.data(), static_cast<long long>(done),
+                 static_cast<long long>(total));
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+}
+
 }  // namespace
 
 int run_command(const RunArgs& args) {
@@ -65,7 +79,7 @@ int run_command(const RunArgs& args) {
                 << " for this command, got another experiment (use bcisim run)\n";
       return kExitBadInput;
     }
-    const run::ExperimentOutput output = run::run_to_directory(sc, out_dir);
+    const run::ExperimentOutput output = run::run_to_directory(sc, out_dir, terminal_progress());
     std::cout << output.summary << "results in " << out_dir.string() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "bcisim: run failed: " << e.what() << "\n";

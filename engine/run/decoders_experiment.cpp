@@ -52,7 +52,7 @@ struct FamilyTotals {
 
 }  // namespace
 
-ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc) {
+ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Progress& progress) {
   ExperimentOutput out;
   const auto& ev = sc.evaluation;
   const int repetitions = static_cast<int>(sc.calibration.repetitions);
@@ -79,6 +79,7 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc) {
   };
 
   for (Eigen::Index si = 0; si < n_subjects; ++si) {
+    report(progress, "subjects evaluated", si, n_subjects);
     const auto subject = static_cast<std::uint64_t>(sc.subjects.first + si);
     const CalibrationRecording rec = record_calibration_session(sc, subject);
     out.events.record(rec.session.end, "evaluation", "subject_recorded",
@@ -136,6 +137,7 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc) {
     }
   }
 
+  report(progress, "subjects evaluated", n_subjects, n_subjects);
   // ---- metrics.json and the tables -----------------------------------------------------------
   out.metrics["scenario"] = sc.name;
   out.metrics["experiment"] = "decoders";

@@ -9,10 +9,11 @@
 // measurement: a run never reads a clock); training time is measured by the decoder benchmarks
 // in tests/bench instead.
 #include "engine/run/experiment_output.hpp"
+#include "engine/run/progress.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::run {
 
-ExperimentOutput run_decoders_evaluation(const scenario::Scenario& scenario);
+ExperimentOutput run_decoders_evaluation(const scenario::Scenario& scenario, const Progress& progress = {});
 
 }  // namespace bcisim::run

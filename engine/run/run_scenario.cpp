@@ -10,18 +10,18 @@
 
 namespace bcisim::run {
 
-ExperimentOutput execute(const scenario::Scenario& sc, OutputDirectory* files) {
+ExperimentOutput execute(const scenario::Scenario& sc, OutputDirectory* files, const Progress& progress) {
   switch (sc.experiment) {
     case scenario::Experiment::kPlantStep: return run_plant_step(sc);
-    case scenario::Experiment::kSynth: return run_synth(sc, files);
-    case scenario::Experiment::kDecoders: return run_decoders_evaluation(sc);
+    case scenario::Experiment::kSynth: return run_synth(sc, files, progress);
+    case scenario::Experiment::kDecoders: return run_decoders_evaluation(sc, progress);
   }
   throw std::logic_error("unhandled experiment");
 }
 
-ExperimentOutput run_to_directory(const scenario::Scenario& sc, const std::filesystem::path& out_dir) {
+ExperimentOutput run_to_directory(const scenario::Scenario& sc, const std::filesystem::path& out_dir, const Progress& progress) {
   OutputDirectory dir(out_dir);
-  ExperimentOutput output = execute(sc, &dir);
+  ExperimentOutput output = execute(sc, &dir, progress);
   write_output_directory(sc, output, dir);
   return output;
 }

@@ -123,7 +123,7 @@ SubjectResult run_one_subject(const scenario::Scenario& sc, std::uint64_t index,
 
 }  // namespace
 
-ExperimentOutput run_synth(const scenario::Scenario& sc, OutputDirectory* files) {
+ExperimentOutput run_synth(const scenario::Scenario& sc, OutputDirectory* files, const Progress& progress) {
   ExperimentOutput out;
   out.metrics["scenario"] = sc.name;
   out.metrics["experiment"] = "synth";
@@ -137,12 +137,14 @@ ExperimentOutput run_synth(const scenario::Scenario& sc, OutputDirectory* files)
                 std::to_string(sc.eeg.channels.size()) + " channels at " + std::to_string(sc.eeg.sampling_rate) + " Hz, " +
                 std::to_string(sc.calibration.repetitions) + " repetitions of the Section V.B session\n";
   for (std::int64_t i = 0; i < sc.subjects.count; ++i) {
+    report(progress, "subjects recorded", i, sc.subjects.count);
     const auto index = static_cast<std::uint64_t>(sc.subjects.first + i);
     SubjectResult r = run_one_subject(sc, index, out.events, files);
     out.trials_csv += std::to_string(index) + "," + (r.metrics["recording"].is_null() ? std::string() : r.metrics["recording"].get<std::string>()) + ",ok\n";
     out.summary += r.summary_line;
     subjects.push_back(std::move(r.metrics));
   }
+  report(progress, "subjects recorded", sc.subjects.count, sc.subjects.count);
   out.metrics["subjects"] = std::move(subjects);
   return out;
 }

@@ -5,11 +5,12 @@
 // cue, ERP and blink) and the shared events.jsonl.
 #include "engine/run/experiment_output.hpp"
 #include "engine/run/output_directory.hpp"
+#include "engine/run/progress.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::run {
 
 // `files` receives the EDF recordings; nullptr runs without writing them (tests).
-ExperimentOutput run_synth(const scenario::Scenario& scenario, OutputDirectory* files);
+ExperimentOutput run_synth(const scenario::Scenario& scenario, OutputDirectory* files, const Progress& progress = {});
 
 }  // namespace bcisim::run

@@ -81,3 +81,13 @@ TEST(ScenarioChoices, ClassifierNamesAreThoseOfModelsMl) {
   const std::vector<std::string> scenario_names(scenario::kClassifierChoices.begin(), scenario::kClassifierChoices.end());
   EXPECT_EQ(scenario_names, ml::classifier_names());
 }
+
+TEST(SynthExperiment, ReportsProgressPerSubjectAndLeavesResultsUnchanged) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> seen;
+  const run::ExperimentOutput with = run::execute(small(), nullptr, [&](std::string_view, std::int64_t done, std::int64_t total) {
+    seen.emplace_back(done, total);
+  });
+  const run::ExperimentOutput without = run::execute(small());
+  EXPECT_EQ(seen, (std::vector<std::pair<std::int64_t, std::int64_t>>{{0, 2}, {1, 2}, {2, 2}}));
+  EXPECT_EQ(with.metrics.dump(), without.metrics.dump());
+}
