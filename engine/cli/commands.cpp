@@ -13,20 +13,17 @@
 #include "engine/run/linear_analysis.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
+#include "engine/run/text_format.hpp"
 #include "models/plant/root_locus_csv.hpp"
 
 namespace bcisim::cli {
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+using run::format_double;
 
 std::string complex_text(std::complex<double> z) {
-  if (std::fabs(z.imag()) < 1e-12 * std::max(1.0, std::fabs(z.real()))) return fmt("%.6g", z.real());
-  return fmt("%.6g", z.real()) + (z.imag() < 0 ? " - " : " + ") + fmt("%.6g", std::fabs(z.imag())) + "j";
+  if (std::fabs(z.imag()) < 1e-12 * std::max(1.0, std::fabs(z.real()))) return format_double("%.6g", z.real());
+  return format_double("%.6g", z.real()) + (z.imag() < 0 ? " - " : " + ") + format_double("%.6g", std::fabs(z.imag())) + "j";
 }
 
 // Polynomial in descending powers of s, e.g. "1.24e-05 s^3 + 0.000746 s^2 + 0.00372 s".
@@ -37,7 +34,7 @@ std::string polynomial_text(const plant::Polynomial& p) {
     if (c == 0.0) continue;
     if (!out.empty()) out += c < 0 ? " - " : " + ";
     else if (c < 0) out += "-";
-    out += fmt("%.6g", std::fabs(c));
+    out += format_double("%.6g", std::fabs(c));
     if (i >= 1) out += " s";
     if (i >= 2) {
       out += '^';
@@ -141,7 +138,7 @@ int analyze_root_locus_command(const RootLocusArgs& a) {
 
   std::cout << "open loop G1(s)G2(s) = K (" << polynomial_text(ol.numerator()) << ") / (" << polynomial_text(ol.denominator())
             << ")\n";
-  std::cout << "  lambda " << fmt("%g", a.lambda_per_s) << " 1/s, dT " << fmt("%g", a.delta_t_s) << " s, "
+  std::cout << "  lambda " << format_double("%g", a.lambda_per_s) << " 1/s, dT " << format_double("%g", a.delta_t_s) << " s, "
             << (in.coefficients == scenario::Coefficients::kExact ? "Table I coefficients" : "eq. (20) coefficients as printed")
             << "\n";
   std::cout << "  open-loop poles:";
@@ -153,8 +150,8 @@ int analyze_root_locus_command(const RootLocusArgs& a) {
     std::cerr << "bcisim: stability margin not found: " << margin.error << "\n";
     return kExitRunFailed;
   }
-  std::cout << "stability margin: 0 < K < " << fmt("%.4f", margin.gain) << "   (paper, Section IV: 4.12)\n";
-  std::cout << "  imaginary-axis crossing at +-" << fmt("%.4f", margin.crossing_frequency_rad_s) << " rad/s; Routh-Hurwitz: "
+  std::cout << "stability margin: 0 < K < " << format_double("%.4f", margin.gain) << "   (paper, Section IV: 4.12)\n";
+  std::cout << "  imaginary-axis crossing at +-" << format_double("%.4f", margin.crossing_frequency_rad_s) << " rad/s; Routh-Hurwitz: "
             << (margin.routh_stable_below ? "stable" : "UNSTABLE") << " at K*(1-1e-6), "
             << (margin.routh_stable_above ? "STABLE" : "unstable") << " at K*(1+1e-6)\n";
   if (a.csv_path) {
@@ -163,7 +160,7 @@ int analyze_root_locus_command(const RootLocusArgs& a) {
       std::cerr << "bcisim: " << *err << "\n";
       return kExitRunFailed;
     }
-    std::cout << "root locus: " << *a.csv_path << " (" << a.points << " gains in [0, " << fmt("%g", a.k_max) << "]), "
+    std::cout << "root locus: " << *a.csv_path << " (" << a.points << " gains in [0, " << format_double("%g", a.k_max) << "]), "
               << plant::root_locus_features_path(*a.csv_path) << "\n";
   }
   return kExitOk;
@@ -178,18 +175,18 @@ int analyze_step_command(const StepArgs& a) {
   in.step_duration_s = a.duration_s;
   in.step_dt_s = a.dt_s;
   const run::LinearAnalysisResult r = run::analyze_linear_loop(in);
-  std::cout << "linear closed loop K G1 G2 / (1 + K G1 G2), K " << fmt("%g", a.gain) << ", lambda " << fmt("%g", a.lambda_per_s)
-            << " 1/s, dT " << fmt("%g", a.delta_t_s) << " s, unit step over " << fmt("%g", a.duration_s) << " s\n";
+  std::cout << "linear closed loop K G1 G2 / (1 + K G1 G2), K " << format_double("%g", a.gain) << ", lambda " << format_double("%g", a.lambda_per_s)
+            << " 1/s, dT " << format_double("%g", a.delta_t_s) << " s, unit step over " << format_double("%g", a.duration_s) << " s\n";
   if (!r.step.stable) {
-    std::cout << "  closed loop UNSTABLE (margin 0 < K < " << (r.margin.ok ? fmt("%.4f", r.margin.gain) : std::string("?")) << ")\n";
+    std::cout << "  closed loop UNSTABLE (margin 0 < K < " << (r.margin.ok ? format_double("%.4f", r.margin.gain) : std::string("?")) << ")\n";
     return kExitOk;
   }
-  std::cout << "  peak overshoot     " << fmt("%.3f", r.step.peak_overshoot_pct) << " %  (peak " << fmt("%.5f", r.step.peak_value)
-            << " at " << fmt("%.4f", r.step.peak_time_s) << " s)\n";
-  std::cout << "  rise time 10-90 %  " << fmt("%.4f", r.step.rise_time_10_90_s) << " s\n";
-  std::cout << "  2 % settling time  " << (r.step.settled ? fmt("%.4f", r.step.settling_time_2pct_s) + " s" : std::string("not settled"))
+  std::cout << "  peak overshoot     " << format_double("%.3f", r.step.peak_overshoot_pct) << " %  (peak " << format_double("%.5f", r.step.peak_value)
+            << " at " << format_double("%.4f", r.step.peak_time_s) << " s)\n";
+  std::cout << "  rise time 10-90 %  " << format_double("%.4f", r.step.rise_time_10_90_s) << " s\n";
+  std::cout << "  2 % settling time  " << (r.step.settled ? format_double("%.4f", r.step.settling_time_2pct_s) + " s" : std::string("not settled"))
             << "\n";
-  std::cout << "  steady-state error " << fmt("%.3e", r.step.steady_state_error_pct) << " % (at t = " << fmt("%g", a.duration_s)
+  std::cout << "  steady-state error " << format_double("%.3e", r.step.steady_state_error_pct) << " % (at t = " << format_double("%g", a.duration_s)
             << " s)\n";
   return kExitOk;
 }

@@ -7,6 +7,7 @@
 #include "eeg_synth/montage.hpp"
 #include "engine/kernel/simulator.hpp"
 #include "engine/run/scenario_mapping.hpp"
+#include "engine/run/text_format.hpp"
 #include "models/decoders/preprocessor.hpp"
 
 namespace bcisim::run {
@@ -15,16 +16,10 @@ namespace {
 using kernel::Phase;
 using kernel::Time;
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 // The text of a cue's EDF+ annotation.
 std::string cue_annotation(const subject::Cue& c) {
   switch (c.kind) {
-    case subject::CueKind::kGaze: return "ssvep f=" + fmt("%g", c.frequency_hz);
+    case subject::CueKind::kGaze: return "ssvep f=" + format_double("%g", c.frequency_hz);
     case subject::CueKind::kMotorImagery: return std::string("mi side=") + std::string(subject::to_string(c.mi_side));
     default: return std::string(subject::to_string(c.kind));
   }
@@ -80,7 +75,7 @@ CalibrationSession simulate_calibration_session(const scenario::Scenario& sc, st
             log.record(sim.now(), "brain", "erp",
                        {subject_field, {"erp", "p300"}, {"elicited", d.elicited}, {"latency_s", d.latency_s}, {"amplitude_uv", d.amplitude_uv}});
             annotate(sim.now(), Time{},
-                     d.elicited ? "p300 latency_ms=" + fmt("%.1f", d.latency_s * 1e3) + " amplitude_uv=" + fmt("%.2f", d.amplitude_uv)
+                     d.elicited ? "p300 latency_ms=" + format_double("%.1f", d.latency_s * 1e3) + " amplitude_uv=" + format_double("%.2f", d.amplitude_uv)
                                 : std::string("p300 missed"));
           });
           break;
@@ -102,7 +97,7 @@ CalibrationSession simulate_calibration_session(const scenario::Scenario& sc, st
     }
     for (const eeg::BlinkRecord& b : generator.take_spontaneous_blinks()) {
       log.record(b.at, "brain", "blink", {subject_field, {"spontaneous", true}, {"amplitude_uv", b.amplitude_uv}, {"duration_s", b.duration_s}});
-      annotate(b.at, Time::from_seconds_rounded(b.duration_s), "blink spontaneous amplitude_uv=" + fmt("%.1f", b.amplitude_uv));
+      annotate(b.at, Time::from_seconds_rounded(b.duration_s), "blink spontaneous amplitude_uv=" + format_double("%.1f", b.amplitude_uv));
     }
   };
   sim.schedule_every(block, block, Phase::eeg, [&] { generate_until(sim.now()); });

@@ -8,6 +8,7 @@
 #include "engine/run/calibration_session.hpp"
 #include "engine/run/decoder_catalog.hpp"
 #include "engine/run/decoder_evaluation.hpp"
+#include "engine/run/text_format.hpp"
 #include "models/decoders/preprocessor.hpp"
 #include "models/ml/friedman_test.hpp"
 
@@ -15,12 +16,6 @@ namespace bcisim::run {
 namespace {
 
 using nlohmann::ordered_json;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 double mean_of(const std::vector<double>& v) {
   double s = 0;
@@ -168,7 +163,7 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Pro
     std::snprintf(line, sizeof line, "  %-7s %6.1f  (%4.1f)   %6.2f        %5.2f  %5.2f  %5.2f  %5.3f", t.plan.key.c_str(), mean_of(t.ca),
                   t.plan.paper_ca_percent, mean_of(t.ca_sd), mean_of(t.tpr), mean_of(t.fpr), mean_of(t.kappa), t.time_s);
     s += line;
-    if (!t.cv_ca.empty()) s += "   " + fmt("%6.1f", mean_of(t.cv_ca));
+    if (!t.cv_ca.empty()) s += "   " + format_double("%6.1f", mean_of(t.cv_ca));
     s += "\n";
     if (ev.compare_classifiers && !t.plan.classifiers.empty() && n_subjects >= 2) {
       const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
@@ -235,14 +230,14 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Pro
       for (Eigen::Index i = 0; i < t.classifier_ca.rows(); ++i) {
         s += "  s" + std::to_string(sc.subjects.first + i) + (sc.subjects.first + i < 10 ? "  " : " ");
         for (Eigen::Index c = 0; c < t.classifier_ca.cols(); ++c) {
-          s += fmt("%5.1f", t.classifier_ca(i, c)) + " (" + fmt("%3.1f", fr.ranks(i, c)) + ")   ";
+          s += format_double("%5.1f", t.classifier_ca(i, c)) + " (" + format_double("%3.1f", fr.ranks(i, c)) + ")   ";
         }
         s += "\n";
       }
       s += "  rank sums ";
-      for (Eigen::Index c = 0; c < fr.rank_sums.size(); ++c) s += fmt("%-14.1f", fr.rank_sums[c]);
-      s += "\n  Table VIII: chi2_F = " + fmt("%.2f", fr.statistic) + " vs chi2(" + std::to_string(t.classifier_ca.cols() - 1) +
-           ", 0.95) = " + fmt("%.2f", fr.critical_value) + ": null hypothesis " + (fr.reject_null ? "rejected" : "not rejected") + "\n";
+      for (Eigen::Index c = 0; c < fr.rank_sums.size(); ++c) s += format_double("%-14.1f", fr.rank_sums[c]);
+      s += "\n  Table VIII: chi2_F = " + format_double("%.2f", fr.statistic) + " vs chi2(" + std::to_string(t.classifier_ca.cols() - 1) +
+           ", 0.95) = " + format_double("%.2f", fr.critical_value) + ": null hypothesis " + (fr.reject_null ? "rejected" : "not rejected") + "\n";
     }
   }
   return out;

@@ -11,6 +11,7 @@
 #include "engine/run/linear_analysis.hpp"
 #include "engine/run/sampled_metrics.hpp"
 #include "engine/run/scenario_mapping.hpp"
+#include "engine/run/text_format.hpp"
 #include "models/plant/dc_motor.hpp"
 #include "models/plant/root_locus_csv.hpp"
 
@@ -32,12 +33,6 @@ struct MotorTrace {
     angle_rad.push_back(s.angle_rad);
   }
 };
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
 
 // JSON value for an optional metric: the number, or null when it does not exist (never NaN).
 ordered_json optional_number(const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); }
@@ -203,34 +198,34 @@ ExperimentOutput run_plant_step(const scenario::Scenario& sc) {
   // ---- Summary -----------------------------------------------------------------------------
   std::string& s = out.summary;
   s += sc.name + " (plant_step), seed " + std::to_string(sc.seed) + "\n";
-  s += "DC motor, eq. (18) / Table I, " + format("%g", cfg.voltage) + " V step at " + format("%g", t_step_s) +
-       " s, CVODE in " + format("%g", h.seconds() * 1e3) + " ms communication steps\n";
+  s += "DC motor, eq. (18) / Table I, " + format_double("%g", cfg.voltage) + " V step at " + format_double("%g", t_step_s) +
+       " s, CVODE in " + format_double("%g", h.seconds() * 1e3) + " ms communication steps\n";
   if (!failure.empty()) {
     s += "  FAILED trial: " + failure + "\n";
   } else if (stepped) {
-    s += "  steady-state speed     " + format("%.4f", final_state.speed_rad_s / cfg.voltage) + " rad/s per V (K_T/(K_T K_E + R_a B_m) = " +
-         format("%.4f", expected_speed_per_volt) + ")\n";
-    s += "  speed time constant    " + (time_constant ? format("%.4f", *time_constant) + " s" : std::string("n/a")) + "\n";
-    s += "  speed 2 % settling     " + (settling ? format("%.4f", *settling) + " s" : std::string("not settled")) + "\n";
-    s += "  peak current           " + format("%.4f", peak_current) + " A\n";
-    s += "  energy balance error   " + format("%.2e", std::fabs(e.balance_residual_j()) / std::max(1e-300, std::fabs(e.electrical_input_j))) +
+    s += "  steady-state speed     " + format_double("%.4f", final_state.speed_rad_s / cfg.voltage) + " rad/s per V (K_T/(K_T K_E + R_a B_m) = " +
+         format_double("%.4f", expected_speed_per_volt) + ")\n";
+    s += "  speed time constant    " + (time_constant ? format_double("%.4f", *time_constant) + " s" : std::string("n/a")) + "\n";
+    s += "  speed 2 % settling     " + (settling ? format_double("%.4f", *settling) + " s" : std::string("not settled")) + "\n";
+    s += "  peak current           " + format_double("%.4f", peak_current) + " A\n";
+    s += "  energy balance error   " + format_double("%.2e", std::fabs(e.balance_residual_j()) / std::max(1e-300, std::fabs(e.electrical_input_j))) +
          " (relative)\n";
   }
-  s += "Linear loop G1(s)G2(s), eq. (17)-(19): lambda " + format("%g", lin.lambda_per_s) + " 1/s, dT " + format("%g", lin.delta_t_s) +
+  s += "Linear loop G1(s)G2(s), eq. (17)-(19): lambda " + format_double("%g", lin.lambda_per_s) + " 1/s, dT " + format_double("%g", lin.delta_t_s) +
        " s, " + std::string(lin.coefficients == scenario::Coefficients::kExact ? "Table I coefficients" : "eq. (20) coefficients") + "\n";
   if (la.margin.ok) {
-    s += "  stability margin       0 < K < " + format("%.4f", la.margin.gain) + " (paper: 4.12); Routh-Hurwitz: " +
+    s += "  stability margin       0 < K < " + format_double("%.4f", la.margin.gain) + " (paper: 4.12); Routh-Hurwitz: " +
          (la.margin.routh_stable_below ? "stable" : "UNSTABLE") + " below, " + (la.margin.routh_stable_above ? "STABLE" : "unstable") +
          " above\n";
   } else {
     s += "  stability margin       not found: " + la.margin.error + "\n";
   }
   if (la.step.stable) {
-    s += "  linear step at K = " + format("%g", lin.gain) + "  overshoot " + format("%.2f", la.step.peak_overshoot_pct) + " %, 2 % settling " +
-         (la.step.settled ? format("%.3f", la.step.settling_time_2pct_s) + " s" : std::string("not settled")) + ", steady-state error " +
-         format("%.2e", la.step.steady_state_error_pct) + " %\n";
+    s += "  linear step at K = " + format_double("%g", lin.gain) + "  overshoot " + format_double("%.2f", la.step.peak_overshoot_pct) + " %, 2 % settling " +
+         (la.step.settled ? format_double("%.3f", la.step.settling_time_2pct_s) + " s" : std::string("not settled")) + ", steady-state error " +
+         format_double("%.2e", la.step.steady_state_error_pct) + " %\n";
   } else {
-    s += "  linear step at K = " + format("%g", lin.gain) + "  closed loop unstable\n";
+    s += "  linear step at K = " + format_double("%g", lin.gain) + "  closed loop unstable\n";
   }
   return out;
 }

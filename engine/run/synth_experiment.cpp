@@ -9,18 +9,13 @@
 #include "eeg_synth/edf_writer.hpp"
 #include "eeg_synth/subject_profile.hpp"
 #include "engine/run/calibration_session.hpp"
+#include "engine/run/text_format.hpp"
 
 namespace bcisim::run {
 namespace {
 
 using kernel::Time;
 using nlohmann::ordered_json;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 std::string subject_folder(std::uint64_t index) {
   char buf[32];
@@ -114,10 +109,10 @@ SubjectResult run_one_subject(const scenario::Scenario& sc, std::uint64_t index,
   ordered_json prof = ordered_json::object();
   for (const eeg::ProfileRow& row : eeg::describe(profile)) prof[row.name] = row.value;
   m["profile"] = prof;
-  r.summary_line = "  " + subject_folder(index) + "  " + fmt("%.0f", t_end.seconds()) + " s, " + std::to_string(cues.size()) + " cues, P300 " +
+  r.summary_line = "  " + subject_folder(index) + "  " + format_double("%.0f", t_end.seconds()) + " s, " + std::to_string(cues.size()) + " cues, P300 " +
                    std::to_string(erps_elicited) + "/" + std::to_string(sc.calibration.repetitions) + " elicited (latency " +
-                   fmt("%.1f", mean_latency) + " +- " + fmt("%.1f", sd_latency) + " ms), " + std::to_string(blinks) + " blinks, RMS " +
-                   sc.eeg.channels.front() + " " + fmt("%.1f", rms[sc.eeg.channels.front()].get<double>()) + " uV\n";
+                   format_double("%.1f", mean_latency) + " +- " + format_double("%.1f", sd_latency) + " ms), " + std::to_string(blinks) + " blinks, RMS " +
+                   sc.eeg.channels.front() + " " + format_double("%.1f", rms[sc.eeg.channels.front()].get<double>()) + " uV\n";
   return r;
 }
 
