@@ -17,7 +17,14 @@ double side_phi(Hemisphere side) { return side == Hemisphere::kLeft ? 180.0 : 0.
 
 Eigen::Vector3d random_unit(kernel::RandomStream& rng) {
   for (;;) {
-    Eigen::Vector3d v(rng.normal(), rng.normal(), rng.normal());
+    // One draw per statement: the order of a call's arguments is unspecified (GCC evaluated
+    // `v(rng.normal(), rng.normal(), rng.normal())` right to left, clang left to right, and
+    // every EEG sample differed between the builds). z, y, x is the order GCC used, so the
+    // figures measured before the fix still hold.
+    const double z = rng.normal();
+    const double y = rng.normal();
+    const double x = rng.normal();
+    const Eigen::Vector3d v(x, y, z);
     const double n = v.norm();
     if (n > 1e-6) return v / n;
   }

@@ -205,7 +205,10 @@ class Trial {
       LinkTarget t;
       t.joint = std::stoi(name) - 1;
       t.start_rad = angle(t.joint);
-      const double move_deg = rng.uniform(sc_.task.move_min, sc_.task.move_max) * (rng.bernoulli(0.5) ? 1.0 : -1.0);
+      // Two statements: the operands of * are evaluated in an unspecified order.
+      const double magnitude_deg = rng.uniform(sc_.task.move_min, sc_.task.move_max);
+      const double sign = rng.bernoulli(0.5) ? 1.0 : -1.0;
+      const double move_deg = magnitude_deg * sign;
       t.target_rad = t.start_rad + move_deg * kDegToRad;
       links_.push_back(t);
       log_.record(Time{}, "task", "target",

@@ -82,7 +82,9 @@ TEST(Random, DistinctKeysGiveDistinctStreams) {
   // Swapping subject and trial must not collide.
   RandomStream x(StreamKey{.seed = 1, .subject = 1, .trial = StreamKey::kNone, .path = "p"});
   RandomStream y(StreamKey{.seed = 1, .subject = StreamKey::kNone, .trial = 1, .path = "p"});
-  EXPECT_NE(x.next_u64(), y.next_u64());
+  const std::uint64_t first_x = x.next_u64();
+  const std::uint64_t first_y = y.next_u64();
+  EXPECT_NE(first_x, first_y);
 }
 
 TEST(Random, UniformIsOnUnitIntervalWithRightMoments) {

@@ -155,7 +155,9 @@ TEST(PsoFeatureSelection, SameStreamSameResult) {
   const PsoResult rb = pso_select_features(data.x, data.y, params, b);
   EXPECT_EQ(ra.selected, rb.selected);
   EXPECT_EQ(ra.best_history, rb.best_history);
-  EXPECT_EQ(a.next_u64(), b.next_u64());
+  const std::uint64_t next_a = a.next_u64();
+  const std::uint64_t next_b = b.next_u64();
+  EXPECT_EQ(next_a, next_b);  // both streams were advanced alike
 }
 
 TEST(PsoFeatureSelection, RejectsBadRanges) {
