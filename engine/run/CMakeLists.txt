@@ -1,6 +1,8 @@
 # bcisim_run: assembles experiments from a scenario, computes metrics, writes the output directory.
 bcisim_library(bcisim_run
   output_directory.cpp
+  file_digest.cpp
+  csv.cpp
   sampled_metrics.cpp
   linear_analysis.cpp
   scenario_mapping.cpp
@@ -15,4 +17,4 @@ bcisim_library(bcisim_run
   closed_loop_experiment.cpp
   run_scenario.cpp
   sweep.cpp)
-target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_decoders bcisim_control bcisim_arm bcisim_kernel nlohmann_json::nlohmann_json)
+target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_decoders bcisim_control bcisim_arm bcisim_kernel nlohmann_json::nlohmann_json OpenSSL::Crypto)

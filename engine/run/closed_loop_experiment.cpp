@@ -14,6 +14,7 @@
 #include "eeg_synth/montage.hpp"
 #include "eeg_synth/subject_profile.hpp"
 #include "engine/kernel/simulator.hpp"
+#include "engine/run/csv.hpp"
 #include "engine/run/closed_loop_arm.hpp"
 #include "engine/run/online_decoding.hpp"
 #include "engine/run/scenario_mapping.hpp"
@@ -762,7 +763,7 @@ std::string trials_csv(const std::vector<MovementRow>& rows) {
     std::snprintf(head, sizeof head, "%lld,%llu,%llu,%d,%d,%d,", static_cast<long long>(r.id), static_cast<unsigned long long>(r.subject),
                   static_cast<unsigned long long>(r.trial), r.index, r.link, r.intended_link);
     out += head;
-    out += r.status + "," + format_double("%.6g", r.decide_s) + "," + opt(r.selected_s) + "," + opt(r.motion_s) + "," +
+    out += csv_field(r.status) + "," + format_double("%.6g", r.decide_s) + "," + opt(r.selected_s) + "," + opt(r.motion_s) + "," +
            format_double("%.6g", r.end_s) + "," + format_double("%.6g", r.start_deg) + "," + format_double("%.6g", r.target_deg) +
            "," + format_double("%.6g", r.final_deg) + "," + format_double("%.6g", r.target_deg - r.start_deg) + ",";
     if (m) {

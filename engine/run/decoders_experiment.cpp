@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/run/csv.hpp"
 #include "engine/run/calibration_session.hpp"
 #include "engine/run/decoder_catalog.hpp"
 #include "engine/run/decoder_evaluation.hpp"
@@ -70,10 +71,10 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Pro
   }
   out.trials_csv = "subject,decoder,evaluation,ca_pct,ca_fold_sd,kappa,tpr,fpr\n";
   auto csv_row = [&](std::uint64_t subject, const std::string& decoder, const std::string& evaluation, const EvaluationResult& r) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%llu,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g\n", static_cast<unsigned long long>(subject), decoder.c_str(),
-                  evaluation.c_str(), r.ca_percent, r.ca_fold_sd, r.kappa, r.tpr, r.fpr);
-    out.trials_csv += buf;
+    // The evaluation's name may hold a comma ("reference:CSP + LDA, whole window"): quoted.
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, ",%.6g,%.6g,%.6g,%.6g,%.6g\n", r.ca_percent, r.ca_fold_sd, r.kappa, r.tpr, r.fpr);
+    out.trials_csv += std::to_string(subject) + "," + csv_field(decoder) + "," + csv_field(evaluation) + numbers;
   };
 
   for (Eigen::Index si = 0; si < n_subjects; ++si) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "engine/run/csv.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace bcisim::run {
@@ -165,16 +166,6 @@ void flatten(const nlohmann::json& node, const std::string& path, std::map<std::
   }
 }
 
-std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += "\"\"";
-    else out.push_back(c);
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 std::vector<GridAxis> parse_grid(const std::vector<std::string>& options) {
@@ -310,7 +301,7 @@ std::string to_csv(const SweepTable& table) {
   auto line = [&out](const std::vector<std::string>& cells) {
     for (std::size_t c = 0; c < cells.size(); ++c) {
       if (c > 0) out.push_back(',');
-      out += csv_cell(cells[c]);
+      out += csv_field(cells[c]);
     }
     out.push_back('\n');
   };

@@ -9,6 +9,7 @@
 #include "eeg_synth/edf_writer.hpp"
 #include "eeg_synth/subject_profile.hpp"
 #include "engine/run/calibration_session.hpp"
+#include "engine/run/file_digest.hpp"
 #include "engine/run/text_format.hpp"
 
 namespace bcisim::run {
@@ -90,6 +91,9 @@ SubjectResult run_one_subject(const scenario::Scenario& sc, std::uint64_t index,
   ordered_json& m = r.metrics;
   m["subject"] = index;
   m["recording"] = edf ? ordered_json(edf_name) : ordered_json(nullptr);
+  // The recording's bytes in one figure (what `sha256sum s<NN>/eeg.edf` prints), so that a
+  // regression baseline sees any change of a sample or an annotation.
+  m["recording_sha256"] = edf ? ordered_json(sha256_hex_of_file(files->staging_path(edf_name))) : ordered_json(nullptr);
   m["duration_s"] = t_end.seconds();
   m["samples"] = stats.samples;
   m["edf_clipped_samples"] = edf ? ordered_json(edf->samples_clipped()) : ordered_json(nullptr);

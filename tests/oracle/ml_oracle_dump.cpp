@@ -173,6 +173,21 @@ json dump_statistics() {
     tt.push_back({{"sample", sample}, {"mu", mu}, {"t", r.t}, {"p", r.p_value}});
   }
   j["t_test"] = tt;
+  // Welch's two-sample test of bcisim regress (baseline a, now b), against
+  // scipy.stats.ttest_ind(a, b, equal_var=False) (whose t is a - b).
+  json welch = json::array();
+  const std::vector<std::pair<std::vector<double>, std::vector<double>>> pairs = {
+      {{13.8, 2.1, 45.0, 7.7, 0.4, 130.2, 9.9, 11.0}, {14.1, 1.9, 51.3, 6.0, 0.2, 98.7, 12.5}},
+      {{0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0}},
+      {{52.5, 47.0}, {55.1, 60.3, 58.8}},
+      {{5.0, 5.0, 5.0}, {5.5, 6.5, 4.0, 7.0}},  // one sample without spread
+      {{1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0}, {30.0, 31.5, 29.0}},
+      {{-3.25, 8.5, 0.125, 2.0}, {-3.25, 8.5, 0.125, 2.0}}};  // identical samples: t = 0, p = 1
+  for (const auto& [a, b] : pairs) {
+    const WelchTestResult r = welch_t_test(a, b);
+    welch.push_back({{"a", a}, {"b", b}, {"t", r.t}, {"dof", r.dof}, {"p", r.p_value}});
+  }
+  j["welch"] = welch;
   json tc = json::array();
   for (double dof : {1.0, 2.0, 5.0, 10.0, 50.0}) {
     for (double t : {-3.0, -0.5, 0.0, 0.7, 2.5, 8.0}) {

@@ -14,7 +14,8 @@ Checks (independent implementations on the Python side):
     to 1e-12;
   * the Friedman statistic against scipy.stats.friedmanchisquare on tie-free data (and the tie
     corrected value on data with ties), the chi-square critical value against
-    scipy.stats.chi2.ppf, one-sample t-tests against scipy.stats.ttest_1samp, all to 1e-9.
+    scipy.stats.chi2.ppf, one-sample t-tests against scipy.stats.ttest_1samp, Welch's two-sample test against
+    scipy.stats.ttest_ind(equal_var=False), all to 1e-9.
 Exit status 1 on any mismatch, on a missing import (never a skip), or a failing dump.
 """
 import json
@@ -183,6 +184,12 @@ def check_statistics(s):
         check(f"t_test[{i}]", abs(t["t"] - ref.statistic) <= 1e-9 * max(1.0, abs(ref.statistic))
               and abs(t["p"] - ref.pvalue) <= 1e-9,
               f"t {t['t']:.6f} vs {ref.statistic:.6f}, p {t['p']:.10f} vs {ref.pvalue:.10f}")
+    for i, w in enumerate(s["welch"]):
+        ref = scipy.stats.ttest_ind(w["a"], w["b"], equal_var=False)
+        # bcisim's t is now - baseline (b - a), scipy's is a - b.
+        check(f"welch[{i}]", abs(-w["t"] - ref.statistic) <= 1e-9 * max(1.0, abs(ref.statistic))
+              and abs(w["p"] - ref.pvalue) <= 1e-9,
+              f"t {-w['t']:.6f} vs {ref.statistic:.6f}, p {w['p']:.10f} vs {ref.pvalue:.10f}")
     worst = 0.0
     for t in s["t_cdf"]:
         worst = max(worst, abs(t["cdf"] - scipy.stats.t.cdf(t["t"], t["dof"])),

@@ -3,6 +3,7 @@
 // (scenarios/rakshit2020_decoders.yaml), not asserted here.
 #include <gtest/gtest.h>
 
+#include "engine/run/csv.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
 
@@ -69,10 +70,13 @@ TEST(DecodersExperiment, ReferenceMethodsAreEvaluatedOnTheSameEpochs) {
     const auto& per_subject = out.metrics[key]["per_subject"];
     ASSERT_EQ(per_subject.size(), 2u);
     EXPECT_TRUE(per_subject[1]["reference"].contains(method)) << key;
-    EXPECT_NE(out.trials_csv.find(std::string(key) + ",reference:" + method), std::string::npos) << key;
+    // The evaluation's name is one CSV field, quoted when it holds a comma (the MI reference's does).
+    EXPECT_NE(out.trials_csv.find(std::string(key) + "," + run::csv_field(std::string("reference:") + method) + ","), std::string::npos) << key;
     EXPECT_NE(out.summary.find(method), std::string::npos) << key;
   }
-  // 3 families x 2 subjects x (paper pipeline + reference) rows.
+  // 3 families x 2 subjects x (paper pipeline + reference) rows, each with the header's fields.
   EXPECT_EQ(std::count(out.trials_csv.begin(), out.trials_csv.end(), '\n'), 1 + 3 * 2 * 2);
+  const run::CsvTable table = run::parse_csv(out.trials_csv, "trials.csv");
+  EXPECT_EQ(table.rows.size(), 3u * 2u * 2u);
   EXPECT_NE(out.summary.find("NOT the paper's"), std::string::npos);
 }
