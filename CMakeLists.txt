@@ -70,6 +70,7 @@ add_subdirectory(models/decoders)
 add_subdirectory(models/arm)
 add_subdirectory(models/control)
 add_subdirectory(engine/run)
+add_subdirectory(engine/run/regression)
 add_subdirectory(engine/cli)
 
 if(BCISIM_BUILD_TESTS)

@@ -1,4 +1,4 @@
 # The bcisim executable (CLI11).
-add_executable(bcisim main.cpp commands.cpp sweep_command.cpp child_process.cpp)
+add_executable(bcisim main.cpp commands.cpp sweep_command.cpp regress_command.cpp child_process.cpp)
 target_compile_options(bcisim PRIVATE ${BCISIM_WARNINGS})
-target_link_libraries(bcisim PRIVATE bcisim_run bcisim_eeg CLI11::CLI11)
+target_link_libraries(bcisim PRIVATE bcisim_run bcisim_regression bcisim_eeg CLI11::CLI11)

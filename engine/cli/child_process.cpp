@@ -6,7 +6,11 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <string_view>
 #include <system_error>
+
+#include "engine/cli/commands.hpp"
 
 extern char** environ;
 
@@ -75,6 +79,20 @@ ChildExit wait_any_child() {
 std::string describe(const ChildExit& exit) {
   if (exit.exited) return "exit code " + std::to_string(exit.code);
   return "killed by signal " + std::to_string(exit.signal) + " (" + strsignal(exit.signal) + ")";
+}
+
+std::string run_failure_reason(const ChildExit& exit, const std::filesystem::path& log_file) {
+  std::ifstream in(log_file);
+  std::string line, last, reason;
+  constexpr std::string_view kRunFailed = "bcisim: run failed: ";
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    last = line;
+    if (line.rfind(kRunFailed, 0) == 0) reason = line.substr(kRunFailed.size());
+  }
+  if (!reason.empty() && exit.exited && exit.code == kExitRunFailed) return reason;
+  if (exit.exited && exit.code == kExitBadInput) return "bad input: " + last;
+  return describe(exit) + (last.empty() ? std::string() : ": " + last);
 }
 
 }  // namespace bcisim::cli

@@ -28,4 +28,9 @@ ChildExit wait_any_child();
 // "exit code 3" or "killed by signal 9 (Killed)".
 std::string describe(const ChildExit& exit);
 
+// Why a child `bcisim run` failed, from how it ended and the log it wrote: the message it
+// printed ("bcisim: run failed: <reason>"), "bad input: <message>" (exit 2), else how it
+// ended and the last line it printed.
+std::string run_failure_reason(const ChildExit& exit, const std::filesystem::path& log_file);
+
 }  // namespace bcisim::cli

@@ -41,6 +41,23 @@ struct SweepArgs {
 };
 int sweep_command(const SweepArgs& args);
 
+// bcisim regress: runs the regression suite (engine/run/regression) as `bcisim run` child
+// processes and compares each run with its committed baseline; --update rewrites the baselines.
+// Exit 0: no regression (or updated); 1: a regression or a failed run; 2: bad input.
+struct RegressArgs {
+  std::filesystem::path suite_dir = "scenarios/regression";
+  std::filesystem::path baselines_dir = "results/baselines";
+  std::optional<std::filesystem::path> tolerances_file;  // default: <baselines>/tolerances.yaml when present
+  std::filesystem::path out_dir = "results/regress";
+  int jobs = 1;
+  std::vector<std::string> set_overrides;  // applied to every scenario (a what-if against the baselines)
+  std::vector<std::string> only;           // scenario names (file names without .yaml); empty: all
+  bool update = false;
+  std::optional<std::string> reason;  // required with --update: the CHANGES.md line
+  bool show_all = false;              // list equal values too
+};
+int regress_command(const RegressArgs& args);
+
 struct RootLocusArgs {
   double lambda_per_s = 0.5;
   double delta_t_s = 1.0;

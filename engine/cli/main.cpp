@@ -57,6 +57,20 @@ int main(int argc, char** argv) {
   sweep->add_option("-j,--jobs", sweep_args.jobs, "Points run at once, each in its own process")->check(CLI::Range(1, 1024));
   sweep->add_flag("--force", sweep_args.force, "Recompute points whose directory is already complete");
 
+  RegressArgs regress_args;
+  auto* regress = app.add_subcommand("regress",
+                                     "Run the regression suite and compare every figure with its committed baseline (exit 1 on a regression)");
+  regress->add_option("suite", regress_args.suite_dir, "Folder of the suite's scenario files (default: scenarios/regression)");
+  regress->add_option("--baselines", regress_args.baselines_dir, "Baselines folder (default: results/baselines)");
+  regress->add_option("--tolerances", regress_args.tolerances_file, "Comparison rules (default: <baselines>/tolerances.yaml)");
+  regress->add_option("--out", regress_args.out_dir, "Runs, logs and reports: report.md, junit.xml, regress.json (default: results/regress)");
+  regress->add_option("-j,--jobs", regress_args.jobs, "Scenarios run at once, each in its own process")->check(CLI::Range(1, 1024));
+  regress->add_option("--set", regress_args.set_overrides, "Override a key in every scenario (what-if against the baselines; repeatable)");
+  regress->add_option("--only", regress_args.only, "Run only this scenario of the suite (file name without .yaml; repeatable)");
+  regress->add_flag("--update", regress_args.update, "Rewrite the baselines from these runs (needs --reason)");
+  regress->add_option("--reason", regress_args.reason, "Why the baselines change: the line added to <baselines>/CHANGES.md");
+  regress->add_flag("--all", regress_args.show_all, "List the equal values too");
+
   auto* schema = app.add_subcommand("schema", "Print every scenario key as markdown (scenarios/README.md)");
 
   auto* analyze = app.add_subcommand("analyze", "Linear analysis of the Section IV loop (Rakshit 2020)");
@@ -97,6 +111,7 @@ int main(int argc, char** argv) {
   if (*subjects) return subjects_command(subjects_file, subjects_sets);
   if (*validate) return validate_command(validate_file, validate_sets);
   if (*sweep) return sweep_command(sweep_args);
+  if (*regress) return regress_command(regress_args);
   if (*schema) return schema_command();
   if (*root_locus) return analyze_root_locus_command(rl);
   if (*step) return analyze_step_command(st);

@@ -43,22 +43,6 @@ void check_metric_prefixes(const std::vector<std::string>& prefixes) {
   }
 }
 
-// Why a point's `bcisim run` failed: the message it printed ("bcisim: run failed: <reason>"),
-// else how it ended and the last line it printed.
-std::string failure_reason(const ChildExit& exit, const fs::path& log_file) {
-  std::ifstream in(log_file);
-  std::string line, last, reason;
-  constexpr std::string_view kRunFailed = "bcisim: run failed: ";
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    last = line;
-    if (line.rfind(kRunFailed, 0) == 0) reason = line.substr(kRunFailed.size());
-  }
-  if (!reason.empty() && exit.exited && exit.code == kExitRunFailed) return reason;
-  if (exit.exited && exit.code == kExitBadInput) return "bad input: " + last;
-  return describe(exit) + (last.empty() ? std::string() : ": " + last);
-}
-
 // A number cell shortened for the terminal ("4.109644197594607" -> "4.10964"); other text as is.
 std::string display_cell(const std::string& text) {
   if (text.empty()) return text;
@@ -199,7 +183,7 @@ int sweep_command(const SweepArgs& args) {
                       ? run::PointOutcome{true, {}}
                       : run::PointOutcome{false, "the run ended with exit code 0 but left no complete " + run::point_dir(out, p).string()};
       } else {
-        outcome = run::PointOutcome{false, failure_reason(exit, run::point_log(out, p))};
+        outcome = run::PointOutcome{false, run_failure_reason(exit, run::point_log(out, p))};
       }
       if (!outcome.ok) {
         if (progress) std::cerr << "\n";

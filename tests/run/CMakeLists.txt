@@ -11,3 +11,11 @@ add_dependencies(cli_tests bcisim)
 bcisim_test(sweep_tests SOURCES sweep_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(sweep_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(sweep_tests bcisim)
+
+# bcisim regress end to end, against the committed baselines (read only) and scratch copies.
+bcisim_test(regress_tests SOURCES regress_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(regress_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
+add_dependencies(regress_tests bcisim)
+
+# The regression library without processes.
+add_subdirectory(regression)

@@ -18,41 +18,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/run/cli_process.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = bcisim::cli_test::CliResult;
+using bcisim::cli_test::slurp;
 
 const fs::path kScratchRoot = fs::path(BCISIM_BINARY_DIR) / "test-scratch" / "sweep";
 
-// Runs bcisim with `args` (shell words); stdout through the pipe, stderr through a file.
-Result run_cli(const std::string& args) {
-  fs::create_directories(kScratchRoot);
-  const fs::path err_file = kScratchRoot / ("stderr." + std::to_string(::getpid()));
-  const std::string cmd = std::string(BCISIM_CLI) + " " + args + " 2>" + err_file.string();
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err_file);
-  fs::remove(err_file);
-  return r;
-}
+Result run_cli(const std::string& args) { return bcisim::cli_test::run_bcisim(args, kScratchRoot); }
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = kScratchRoot / name;
