@@ -1,6 +1,7 @@
 #include "engine/cli/child_process.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -38,6 +39,33 @@ class FileActions {
   posix_spawn_file_actions_t actions_;
 };
 
+// RAII around posix_spawnattr_t: the child starts with no signal blocked and SIGINT, SIGTERM at
+// their default action, whatever the parent blocks (interrupts.hpp blocks them in the parent).
+class SpawnAttributes {
+ public:
+  SpawnAttributes() {
+    if (const int rc = posix_spawnattr_init(&attr_); rc != 0) throw std::system_error(rc, std::generic_category(), "posix_spawnattr_init");
+    sigset_t none, defaults;
+    sigemptyset(&none);
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    check(posix_spawnattr_setsigmask(&attr_, &none));
+    check(posix_spawnattr_setsigdefault(&attr_, &defaults));
+    check(posix_spawnattr_setflags(&attr_, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF));
+  }
+  ~SpawnAttributes() { posix_spawnattr_destroy(&attr_); }
+  SpawnAttributes(const SpawnAttributes&) = delete;
+  SpawnAttributes& operator=(const SpawnAttributes&) = delete;
+  const posix_spawnattr_t* get() const { return &attr_; }
+
+ private:
+  static void check(int rc) {
+    if (rc != 0) throw std::system_error(rc, std::generic_category(), "posix_spawnattr");
+  }
+  posix_spawnattr_t attr_;
+};
+
 }  // namespace
 
 std::filesystem::path current_executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
@@ -55,7 +83,8 @@ pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = -1;
-  if (const int rc = posix_spawn(&pid, args[0], actions.get(), nullptr, args.data(), environ); rc != 0) {
+  const SpawnAttributes attributes;
+  if (const int rc = posix_spawn(&pid, args[0], actions.get(), attributes.get(), args.data(), environ); rc != 0) {
     throw std::system_error(rc, std::generic_category(), "cannot start " + argv[0]);
   }
   return pid;
@@ -93,6 +122,34 @@ std::string run_failure_reason(const ChildExit& exit, const std::filesystem::pat
   if (!reason.empty() && exit.exited && exit.code == kExitRunFailed) return reason;
   if (exit.exited && exit.code == kExitBadInput) return "bad input: " + last;
   return describe(exit) + (last.empty() ? std::string() : ": " + last);
+}
+
+}  // namespace bcisim::cli
+
+namespace bcisim::cli {
+
+pid_t ChildGroup::spawn(const std::vector<std::string>& argv, const std::filesystem::path& log_file) {
+  const std::lock_guard lock(mutex_);
+  if (stopping_) throw std::system_error(ECANCELED, std::generic_category(), "interrupted: not starting " + argv[0]);
+  const pid_t pid = spawn_logged(argv, log_file);
+  running_.insert(pid);
+  return pid;
+}
+
+void ChildGroup::forget(pid_t pid) {
+  const std::lock_guard lock(mutex_);
+  running_.erase(pid);
+}
+
+void ChildGroup::stop_all(int signo) {
+  const std::lock_guard lock(mutex_);
+  stopping_ = true;
+  for (const pid_t pid : running_) ::kill(pid, signo);
+}
+
+bool ChildGroup::stopping() const {
+  const std::lock_guard lock(mutex_);
+  return stopping_;
 }
 
 }  // namespace bcisim::cli

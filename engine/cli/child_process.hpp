@@ -5,6 +5,8 @@
 #include <sys/types.h>
 
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,23 @@ struct ChildExit {
   int code = 0;
   int signal = 0;
 };
+// The running children of one command, for stopping them all when the command is interrupted
+// (interrupts.hpp): spawn() and forget() on the main thread, stop_all() from the watcher thread.
+class ChildGroup {
+ public:
+  // spawn_logged(), remembered; refused (std::system_error) once stop_all() was called.
+  pid_t spawn(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
+  void forget(pid_t pid);  // after it was waited for
+  // Sends `signo` to every running child and refuses to start more.
+  void stop_all(int signo);
+  bool stopping() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::set<pid_t> running_;
+  bool stopping_ = false;
+};
+
 // Waits for any child to end (retries when interrupted). Throws std::system_error (ECHILD: none left).
 ChildExit wait_any_child();
 // "exit code 3" or "killed by signal 9 (Killed)".

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "eeg_synth/subject_profile.hpp"
+#include "engine/cli/interrupts.hpp"
 #include "engine/cli/terminal_progress.hpp"
 #include "engine/run/linear_analysis.hpp"
 #include "engine/run/run_scenario.hpp"
@@ -50,6 +51,26 @@ scenario::Coefficients parse_coefficients(const std::string& s) {
 
 }  // namespace
 
+bool accept_output_target(const std::filesystem::path& dir, const run::OutputTargetCheck& check, bool force, const char* earlier_note) {
+  switch (check.kind) {
+    case run::OutputTarget::kAbsent:
+    case run::OutputTarget::kEmptyDirectory:
+      return true;
+    case run::OutputTarget::kEarlierRun:
+      std::cerr << "bcisim: " << dir.string() << ": " << earlier_note << "\n";
+      return true;
+    case run::OutputTarget::kOther:
+      if (force) {
+        std::cerr << "bcisim: --force: " << dir.string() << " " << check.reason << "; it will be replaced\n";
+        return true;
+      }
+      std::cerr << "bcisim: --out " << dir.string() << ": " << check.reason
+                << "; refusing to replace it (choose another --out, or add --force to replace it)\n";
+      return false;
+  }
+  return false;
+}
+
 int run_command(const RunArgs& args) {
   scenario::Scenario sc;
   try {
@@ -65,6 +86,20 @@ int run_command(const RunArgs& args) {
                 << " for this command, got another experiment (use bcisim run)\n";
       return kExitBadInput;
     }
+    if (!accept_output_target(out_dir, run::inspect_output_target(out_dir), args.force, "replacing the earlier run there")) return kExitBadInput;
+    // An interrupted run removes its staging directory: nothing incomplete is left, and an
+    // earlier run in out_dir stays as it was.
+    const std::filesystem::path staging = run::staging_dir_of(out_dir);
+    const bool had_earlier = std::filesystem::exists(out_dir);
+    const InterruptWatcher watcher([&staging, &out_dir, had_earlier](int signo) {
+      std::error_code ec;
+      std::filesystem::remove_all(staging, ec);
+      std::cerr << "\nbcisim: interrupted by " << signal_name(signo) << ": the run stopped and its partial output "
+                << staging.string() << " was removed; "
+                << (had_earlier ? out_dir.string() + " holds what it held before" : "nothing was written to " + out_dir.string()) << "\n";
+      std::filesystem::remove_all(staging, ec);  // in case the run made a folder meanwhile
+      std::_Exit(InterruptWatcher::exit_code(signo));
+    });
     const run::ExperimentOutput output = run::run_to_directory(sc, out_dir, terminal_progress());
     std::cout << output.summary << "results in " << out_dir.string() << "\n";
   } catch (const scenario::ScenarioError& e) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/run/output_directory.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::cli {
@@ -18,6 +19,7 @@ struct RunArgs {
   std::filesystem::path scenario_file;
   std::vector<std::string> set_overrides;
   std::optional<std::filesystem::path> out_dir;  // default: results/<scenario name>
+  bool force = false;  // replace whatever is at out_dir (default: only an earlier run)
   // Set by commands bound to one experiment (`synth`): another experiment is bad input.
   std::optional<scenario::Experiment> required_experiment;
   std::string required_experiment_name;
@@ -37,7 +39,7 @@ struct SweepArgs {
   std::vector<std::string> metrics;  // metrics.json prefixes of the sweep.csv columns (empty: the scenario's sweep.metrics)
   std::filesystem::path out_dir;
   int jobs = 1;        // points run at once, each in its own process
-  bool force = false;  // recompute points whose directory is already complete
+  bool force = false;  // recompute points whose directory is already complete; use an out_dir that is no sweep's
 };
 int sweep_command(const SweepArgs& args);
 
@@ -55,7 +57,15 @@ struct RegressArgs {
   bool update = false;
   std::optional<std::string> reason;  // required with --update: the CHANGES.md line
   bool show_all = false;              // list equal values too
+  bool force = false;                 // use an out_dir that holds something else than an earlier regress
 };
+
+// The --out policy of every command (engine/run/output_directory.hpp): nothing there, an empty
+// folder or an earlier output of the same command is fine (a line on stderr says what happens to
+// it: `earlier_note`); anything else is refused unless `force`. Returns false (after the
+// message naming the path and what is there) when refused: the command exits 2.
+bool accept_output_target(const std::filesystem::path& dir, const run::OutputTargetCheck& check, bool force, const char* earlier_note);
+
 int regress_command(const RegressArgs& args);
 
 struct RootLocusArgs {

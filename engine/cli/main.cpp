@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
     auto* cmd = app.add_subcommand(name, help);
     cmd->add_option("file", args.scenario_file, "Scenario file (YAML)")->required();
     cmd->add_option("--set", args.set_overrides, "Override a key: --set key.path=value (repeatable)");
-    cmd->add_option("--out", args.out_dir, "Output directory (default: results/<scenario name>)");
+    cmd->add_option("--out", args.out_dir, "Output directory (default: results/<scenario name>); an earlier run there is replaced");
+    cmd->add_flag("--force", args.force, "Replace --out even when it holds something else than an earlier run");
     return cmd;
   };
   RunArgs run_args;
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
                     "metrics.json key (prefix) whose numeric leaves become sweep.csv columns (repeatable; default: the scenario's sweep.metrics, control unless set)");
   sweep->add_option("--out", sweep_args.out_dir, "Sweep directory: points/, logs/, sweep.csv, sweep.json")->required();
   sweep->add_option("-j,--jobs", sweep_args.jobs, "Points run at once, each in its own process")->check(CLI::Range(1, 1024));
-  sweep->add_flag("--force", sweep_args.force, "Recompute points whose directory is already complete");
+  sweep->add_flag("--force", sweep_args.force,
+                  "Recompute points whose directory is already complete; use --out even when it holds something else than a sweep");
 
   RegressArgs regress_args;
   auto* regress = app.add_subcommand("regress",
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
   regress->add_flag("--update", regress_args.update, "Rewrite the baselines from these runs (needs --reason)");
   regress->add_option("--reason", regress_args.reason, "Why the baselines change: the line added to <baselines>/CHANGES.md");
   regress->add_flag("--all", regress_args.show_all, "List the equal values too");
+  regress->add_flag("--force", regress_args.force, "Use --out even when it holds something else than an earlier regress");
 
   auto* schema = app.add_subcommand("schema", "Print every scenario key as markdown (scenarios/README.md)");
 

@@ -1,6 +1,8 @@
 // `bcisim regress`: the suite, the comparison and the reports are engine/run/regression; this
 // file starts the runs (child processes, at most -j at once, as `bcisim sweep` does), times them
 // for the reports, and writes the report files.
+#include <signal.h>
+
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -10,6 +12,7 @@
 
 #include "engine/cli/child_process.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/cli/interrupts.hpp"
 #include "engine/run/regression/baseline_store.hpp"
 #include "engine/run/regression/comparison.hpp"
 #include "engine/run/regression/reports.hpp"
@@ -31,15 +34,15 @@ struct RunOutcome {
 };
 
 // Runs every entry as `bcisim run FILE [--set ...] --out OUT/runs/NAME`, at most `jobs` at once.
-std::vector<RunOutcome> run_suite(const std::vector<SuiteEntry>& suite, const RegressArgs& args) {
+std::vector<RunOutcome> run_suite(const std::vector<SuiteEntry>& suite, const RegressArgs& args, ChildGroup& children) {
   using Clock = std::chrono::steady_clock;
   std::vector<RunOutcome> outcomes(suite.size());
   const std::string executable = current_executable().string();
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
   std::size_t next = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(args.jobs, 1));
-  while (next < suite.size() || !running.empty()) {
-    while (running.size() < jobs && next < suite.size()) {
+  while ((next < suite.size() && !children.stopping()) || !running.empty()) {
+    while (running.size() < jobs && next < suite.size() && !children.stopping()) {
       const std::size_t i = next++;
       const fs::path run_dir = args.out_dir / "runs" / suite[i].name;
       // A stale directory of an earlier regress must not be compared if this run fails.
@@ -52,7 +55,7 @@ std::vector<RunOutcome> run_suite(const std::vector<SuiteEntry>& suite, const Re
       argv.emplace_back("--out");
       argv.push_back(run_dir.string());
       try {
-        running.emplace(spawn_logged(argv, args.out_dir / "logs" / (suite[i].name + ".log")), std::make_pair(i, Clock::now()));
+        running.emplace(children.spawn(argv, args.out_dir / "logs" / (suite[i].name + ".log")), std::make_pair(i, Clock::now()));
       } catch (const std::system_error& e) {
         outcomes[i].failure = e.what();
       }
@@ -63,6 +66,8 @@ std::vector<RunOutcome> run_suite(const std::vector<SuiteEntry>& suite, const Re
     if (it == running.end()) continue;
     const auto [i, started] = it->second;
     running.erase(it);
+    children.forget(exit.pid);
+    if (children.stopping()) continue;
     RunOutcome& o = outcomes[i];
     o.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
     const fs::path log = args.out_dir / "logs" / (suite[i].name + ".log");
@@ -142,6 +147,11 @@ int regress_command(const RegressArgs& args) {
     return kExitBadInput;
   }
 
+  static constexpr std::string_view kRegressEntries[] = {"runs", "logs", "report.md", "junit.xml", "regress.json"};
+  if (!accept_output_target(args.out_dir, run::inspect_output_target(args.out_dir, kRegressEntries, "regress"), args.force,
+                            "replacing the earlier regress output there")) {
+    return kExitBadInput;
+  }
   try {
     if (const std::string recovered = recover_interrupted_update(args.baselines_dir); !recovered.empty()) std::cerr << "regress: " << recovered;
     fs::create_directories(args.out_dir / "runs");
@@ -150,7 +160,15 @@ int regress_command(const RegressArgs& args) {
 
     std::cerr << "regress: running " << suite.size() << " scenarios of " << args.suite_dir.string() << ", " << std::min<std::size_t>(suite.size(), static_cast<std::size_t>(args.jobs))
               << " at a time\n";
-    const std::vector<RunOutcome> outcomes = run_suite(suite, args);
+    // SIGINT / SIGTERM: stop the runs; no report, no baseline is written.
+    ChildGroup children;
+    const InterruptWatcher watcher([&children](int) { children.stop_all(SIGTERM); });
+    const std::vector<RunOutcome> outcomes = run_suite(suite, args, children);
+    if (const int signo = watcher.received(); signo != 0) {
+      std::cerr << "regress: interrupted by " << signal_name(signo) << ": the runs were stopped; no report was written"
+                << (args.update ? " and the baselines were not touched" : "") << "\n";
+      return InterruptWatcher::exit_code(signo);
+    }
 
     SuiteReport report;
     report.suite_dir = args.suite_dir.string();

@@ -1,6 +1,8 @@
 // `bcisim sweep`: the grid, its points and the summary files are engine/run/sweep.hpp; this file
 // decides which points to run, runs them as `bcisim run` child processes (at most -j at once),
 // and reports on stderr (notes, failures, progress on a terminal) and stdout (the final table).
+#include <signal.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +14,7 @@
 
 #include "engine/cli/child_process.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/cli/interrupts.hpp"
 #include "engine/cli/terminal_progress.hpp"
 #include "engine/run/sweep.hpp"
 #include "engine/run/text_format.hpp"
@@ -117,6 +120,11 @@ int sweep_command(const SweepArgs& args) {
   }
   const fs::path& out = args.out_dir;
   const std::size_t total = plan.points.size();
+  static constexpr std::string_view kSweepEntries[] = {"points", "logs", "sweep.csv", "sweep.json"};
+  if (!accept_output_target(out, run::inspect_output_target(out, kSweepEntries, "sweep"), args.force,
+                            "resuming the earlier sweep there")) {
+    return kExitBadInput;
+  }
 
   try {
     fs::create_directories(out / "points");
@@ -152,9 +160,13 @@ int sweep_command(const SweepArgs& args) {
     const run::Progress progress = terminal_progress();
     std::map<pid_t, std::size_t> running;  // pid -> point index
     std::size_t next = 0, done = 0;
+    // SIGINT / SIGTERM: stop the running points (each removes its partial directory), start no
+    // more, keep the complete ones, say how to resume.
+    ChildGroup children;
+    const InterruptWatcher watcher([&children](int) { children.stop_all(SIGTERM); });
     run::report(progress, "sweep points", 0, static_cast<std::int64_t>(todo.size()));
-    while (next < todo.size() || !running.empty()) {
-      while (running.size() < jobs && next < todo.size()) {
+    while ((next < todo.size() && !children.stopping()) || !running.empty()) {
+      while (running.size() < jobs && next < todo.size() && !children.stopping()) {
         const run::SweepPoint& p = plan.points[todo[next++]];
         std::vector<std::string> argv{executable, "run", plan.scenario_file.string()};
         for (const std::string& s : p.set_overrides) {
@@ -163,9 +175,11 @@ int sweep_command(const SweepArgs& args) {
         }
         argv.emplace_back("--out");
         argv.push_back(run::point_dir(out, p).string());
+        argv.emplace_back("--force");  // DIR/points/ is the sweep's own: a point recomputed replaces whatever its folder holds
         try {
-          running.emplace(spawn_logged(argv, run::point_log(out, p)), p.index);
+          running.emplace(children.spawn(argv, run::point_log(out, p)), p.index);
         } catch (const std::system_error& e) {
+          if (children.stopping()) break;
           outcomes[p.index] = run::PointOutcome{false, e.what()};
           std::cerr << "sweep: point " << p.dir_name << " failed: " << e.what() << "\n";
           run::report(progress, "sweep points", static_cast<std::int64_t>(++done), static_cast<std::int64_t>(todo.size()));
@@ -177,6 +191,8 @@ int sweep_command(const SweepArgs& args) {
       if (it == running.end()) continue;  // not one of ours
       const run::SweepPoint& p = plan.points[it->second];
       running.erase(it);
+      children.forget(exit.pid);
+      if (children.stopping()) continue;  // stopped by the interrupt: not a failure of the point
       run::PointOutcome& outcome = outcomes[p.index];
       if (exit.exited && exit.code == kExitOk) {
         outcome = run::point_state(out, p) == run::PointState::kComplete
@@ -192,6 +208,15 @@ int sweep_command(const SweepArgs& args) {
       run::report(progress, "sweep points", static_cast<std::int64_t>(++done), static_cast<std::int64_t>(todo.size()));
     }
 
+    if (const int signo = watcher.received(); signo != 0) {
+      std::size_t kept = 0;
+      for (const run::SweepPoint& p : plan.points) kept += run::point_state(out, p) == run::PointState::kComplete ? 1 : 0;
+      if (progress) std::cerr << "\n";
+      std::cerr << "sweep: interrupted by " << signal_name(signo) << ": " << kept << " of " << total << " points complete in "
+                << (out / "points").string() << " (kept); the points that were running were stopped and left nothing; "
+                << "no sweep.csv. Run the same command again to resume.\n";
+      return InterruptWatcher::exit_code(signo);
+    }
     const run::SweepTable table = run::sweep_table(plan, out, outcomes, metrics);
     const bool any_ok = std::any_of(table.outcomes.begin(), table.outcomes.end(), [](const auto& o) { return o.ok; });
     if (table.metric_columns == 0 && any_ok) {

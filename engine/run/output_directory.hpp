@@ -4,10 +4,34 @@
 // "<dir>.partial", and only commit() renames it to <dir>. A run that fails or is killed leaves
 // at most "<dir>.partial", never <dir> with some files missing.
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 
 namespace bcisim::run {
+
+// What is at the path a run is about to write. A mistyped --out must never destroy data: a run
+// replaces only an earlier run (a directory holding nothing but the files runs write), and
+// anything else is refused unless the user forces it.
+enum class OutputTarget {
+  kAbsent,          // nothing there
+  kEmptyDirectory,  // an empty directory
+  kEarlierRun,      // a directory holding scenario.resolved.yaml or metrics.json and only run files
+  kOther,           // a file, or a directory with anything else in it: `reason` says what
+};
+struct OutputTargetCheck {
+  OutputTarget kind = OutputTarget::kAbsent;
+  std::string reason;  // kOther: "is a regular file", "holds notes.txt, which no bcisim run writes"
+};
+OutputTargetCheck inspect_output_target(const std::filesystem::path& dir);
+// The same for a command that writes a directory of its own layout (bcisim sweep: points/,
+// logs/, sweep.csv, sweep.json): kEarlierRun when every entry is one of `entries` (and a
+// temporary "<entry>.tmp" of an interrupted write).
+OutputTargetCheck inspect_output_target(const std::filesystem::path& dir, std::span<const std::string_view> entries,
+                                        std::string_view command);
+
+// The staging directory of a run into `final_dir`: "<final_dir>.partial".
+std::filesystem::path staging_dir_of(std::filesystem::path final_dir);
 
 class OutputDirectory {
  public:

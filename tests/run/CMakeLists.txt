@@ -19,3 +19,8 @@ add_dependencies(regress_tests bcisim)
 
 # The regression library without processes.
 add_subdirectory(regression)
+
+# What commands do to what is on disk (--out) and when they are interrupted (SIGTERM).
+bcisim_test(cli_safety_tests SOURCES cli_safety_test.cpp)
+target_compile_definitions(cli_safety_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
+add_dependencies(cli_safety_tests bcisim)
