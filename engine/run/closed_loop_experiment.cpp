@@ -693,11 +693,28 @@ ordered_json summary_json(const std::optional<control::Summary>& s, const std::v
   return j;
 }
 
+// One statistic of the printed summary: mean and median over its n movements (absent when n = 0).
+struct SummaryStat {
+  std::optional<double> mean, median;
+  std::size_t n = 0;
+};
+
 struct ControlAggregate {
   ordered_json json;
-  double ess = 0, overshoot = 0, settling = 0, success = 0;
-  double ess_median = 0, overshoot_median = 0, settling_median = 0;
+  SummaryStat ess, overshoot, settling;
+  double success = 0;
+  std::size_t movements = 0, with_motion = 0, failed = 0;
 };
+
+SummaryStat summary_stat(const std::optional<control::Summary>& s, const std::vector<double>& values) {
+  SummaryStat out;
+  out.n = values.size();
+  if (s && !values.empty()) {
+    out.mean = s->mean;
+    out.median = median(values);
+  }
+  return out;
+}
 
 ControlAggregate aggregate(const std::vector<MovementRow>& rows) {
   std::vector<double> ess, overshoot;
@@ -740,13 +757,13 @@ ControlAggregate aggregate(const std::vector<MovementRow>& rows) {
   a.json["detections_true"] = det.true_detections;
   a.json["detections_false"] = det.false_detections;
   a.json["crossings_missed"] = det.missed_crossings;
-  a.ess = s_ess ? s_ess->mean : 0;
-  a.overshoot = s_os ? s_os->mean : 0;
-  a.settling = s_ts.summary ? s_ts.summary->mean : 0;
-  a.ess_median = ess.empty() ? 0 : median(ess);
-  a.overshoot_median = overshoot.empty() ? 0 : median(overshoot);
-  a.settling_median = settled.empty() ? 0 : median(settled);
+  a.ess = summary_stat(s_ess, ess);
+  a.overshoot = summary_stat(s_os, overshoot);
+  a.settling = summary_stat(s_ts.summary, settled);
   a.success = a.json["success_pct"].get<double>();
+  a.movements = rows.size();
+  a.with_motion = counted;
+  a.failed = failed;
   return a;
 }
 
@@ -777,6 +794,42 @@ std::string trials_csv(const std::vector<MovementRow>& rows) {
            std::to_string(r.detections.missed_crossings) + "," + std::to_string(r.reversals) + "," +
            (m ? format_double("%.6g", m->duration_s) : std::string()) + "\n";
   }
+  return out;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
+// The Table IX summary printed by `bcisim run`. A statistic over no movement is "n/a", never a
+// number that looks like a perfect result; every mean and median states its n.
+std::string closed_loop_summary(const scenario::Scenario& sc, const ControlAggregate& a, const PaperFigures& paper) {
+  auto cell = [](const std::optional<double>& v) { return v ? format_double("%10.3f", *v) : std::string("       n/a"); };
+  auto line = [&](const char* label, const SummaryStat& st, const std::string& count, double paper_value) {
+    char paper_text[32];
+    std::snprintf(paper_text, sizeof paper_text, "%8.2f", paper_value);
+    std::string l = std::string("  ") + label + cell(st.mean) + cell(st.median) + "   ";
+    std::string c = count;
+    c.resize(std::max<std::size_t>(c.size(), 24), ' ');
+    return l + c + paper_text + "\n";
+  };
+  const auto count = static_cast<std::size_t>(sc.subjects.count), trials = static_cast<std::size_t>(sc.task.trials);
+  std::string out = "Closed loop (" + sc.controller.strategy + ", " + sc.online.source + " decoders, arm " + sc.arm.kind + "): " +
+                    plural(count, "subject", "subjects") + " x " + plural(trials, "trial", "trials") + ", " +
+                    plural(a.movements, "movement", "movements") + " (" + std::to_string(a.with_motion) + " moved, " +
+                    std::to_string(a.failed) + " failed)\n";
+  out += "Table IX         mean    median   n                           paper\n";
+  const std::string moved = "of " + std::to_string(a.with_motion) + " that moved";
+  out += line("e_ss (%) ", a.ess, std::to_string(a.ess.n) + " " + moved, paper.ess_pct);
+  out += line("M_p (%)  ", a.overshoot, std::to_string(a.overshoot.n) + " " + moved, paper.overshoot_pct);
+  out += line("t_s (s)  ", a.settling, std::to_string(a.settling.n) + " of " + std::to_string(a.ess.n) + " settled", paper.settling_s);
+  SummaryStat sr;
+  sr.mean = a.success;
+  sr.n = a.movements;
+  if (a.movements == 0) sr.mean.reset();
+  std::string sr_line = line("SR (%)   ", sr, "of " + plural(a.movements, "movement", "movements"), paper.success_pct);
+  // SR is a rate over every movement: no median.
+  const std::size_t median_at = std::string("  SR (%)   ").size() + 10;
+  sr_line.replace(median_at, 10, std::string(10, ' '));
+  out += sr_line;
   return out;
 }
 
@@ -849,19 +902,7 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
   out.trials_csv = trials_csv(all);
   if (sc.trace.enabled) out.trace_csv = trace;
 
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "Closed loop (%s, %s decoders, arm %s): %lld subjects x %lld trials, %zu movements\n"
-                "Table IX         mean    median     paper\n"
-                "  e_ss (%%)   %9.3f %9.3f %9.2f\n"
-                "  M_p (%%)    %9.3f %9.3f %9.2f\n"
-                "  t_s (s)    %9.3f %9.3f %9.2f   (%zu never settled, left out)\n"
-                "  SR (%%)     %9.3f %19.2f\n",
-                sc.controller.strategy.c_str(), sc.online.source.c_str(), sc.arm.kind.c_str(),
-                static_cast<long long>(sc.subjects.count), static_cast<long long>(sc.task.trials), all.size(), a.ess, a.ess_median,
-                paper.ess_pct, a.overshoot, a.overshoot_median, paper.overshoot_pct, a.settling, a.settling_median, paper.settling_s, a.json["never_settled"].get<std::size_t>(), a.success,
-                paper.success_pct);
-  out.summary = buf;
+  out.summary = closed_loop_summary(sc, a, paper);
   return out;
 }
 

@@ -226,3 +226,20 @@ TEST(ClosedLoop, ReferenceDecodersRunTheLoop) {
   EXPECT_EQ(non_finite_numbers(nlohmann::ordered_json{{"a", {{"b", std::nan("")}}}, {"c", {1.0, HUGE_VAL}}}), 2);
   std::filesystem::remove_all(cache);
 }
+
+TEST(ClosedLoop, TheSummarySaysNaWithItsCountWhenNoMovementSettled) {
+  // MI only with its oracle never settles within 2 % (it stops only after the decoder has seen
+  // the person rest): t_s is a statistic over no movement and must not print as 0.000.
+  const auto out = run::execute(load("rakshit2020_mi_only_oracle.yaml", {"subjects.count=1", "task.trials=1", "arm.kind=none"}));
+  ASSERT_TRUE(out.metrics["control"]["settling_s"].is_null());
+  const std::string& s = out.summary;
+  EXPECT_NE(s.find("1 subject x 1 trial, 3 movements"), std::string::npos) << s;
+  const std::size_t ts = s.find("t_s (s)");
+  ASSERT_NE(ts, std::string::npos) << s;
+  const std::string ts_line = s.substr(ts, s.find('\n', ts) - ts);
+  EXPECT_NE(ts_line.find("n/a       n/a   0 of 3 settled"), std::string::npos) << ts_line;
+  EXPECT_EQ(ts_line.find("0.000"), std::string::npos) << ts_line;
+  // The means state their n.
+  EXPECT_NE(s.find("3 of 3 that moved"), std::string::npos) << s;
+  EXPECT_NE(s.find("of 3 movements"), std::string::npos) << s;
+}
