@@ -16,8 +16,10 @@
 #include "engine/cli/commands.hpp"
 #include "engine/cli/interrupts.hpp"
 #include "engine/cli/terminal_progress.hpp"
+#include "engine/run/metric_catalog.hpp"
 #include "engine/run/sweep.hpp"
 #include "engine/run/text_format.hpp"
+#include "engine/scenario/document_loader.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "engine/scenario/scenario_error.hpp"
 
@@ -25,23 +27,48 @@ namespace bcisim::cli {
 namespace {
 namespace fs = std::filesystem;
 
-// Metric columns shown in the stdout table; sweep.csv has all of them.
-constexpr std::size_t kShownMetricColumns = 5;
+// Metric columns shown in the stdout table; sweep.csv has all of them. The figures a user sweeps
+// for come first when present (Table IX's for a closed loop, Table V's for the decoders, the
+// margin for the plant), then other means.
+constexpr std::size_t kShownMetricColumns = 6;
+constexpr std::string_view kHeadlineMetrics[] = {
+    "control.ess_pct.mean", "control.overshoot_pct.mean", "control.settling_s.mean", "control.success_pct", "control.failed",
+    "ssvep.ca", "mi.ca", "p300.ca", "ssvep.kappa", "mi.kappa", "p300.kappa",
+    "analysis.stability_margin_gain", "analysis.linear_step.peak_overshoot_pct", "analysis.linear_step.settling_time_2pct_s"};
 
 // --metrics PREFIX: a dotted key path with no empty segment (reported like a --set key).
-void check_metric_prefixes(const std::vector<std::string>& prefixes) {
+// Each prefix must name metrics the scenario's experiment writes (engine/run/metric_catalog.hpp),
+// checked before anything runs. Prefixes from --metrics are located at "--metrics[N]:1:col",
+// those from the file's sweep.metrics at their line in the file.
+void check_metric_prefixes(const std::vector<std::string>& prefixes, bool from_command_line, const fs::path& scenario_file,
+                           scenario::Experiment experiment) {
   for (std::size_t i = 0; i < prefixes.size(); ++i) {
     const std::string& p = prefixes[i];
-    const std::string file = "--metrics[" + std::to_string(i + 1) + "]";
+    auto origin_at = [&](std::size_t column) {
+      if (from_command_line) return scenario::Origin{"--metrics[" + std::to_string(i + 1) + "]", 1, static_cast<int>(column) + 1};
+      const scenario::Tree tree = scenario::load_document(scenario_file);
+      const scenario::MapEntry* sweep = tree.find("sweep");
+      const scenario::MapEntry* metrics = sweep != nullptr ? sweep->value.find("metrics") : nullptr;
+      if (metrics != nullptr && i < metrics->value.items.size()) {
+        scenario::Origin o = metrics->value.items[i].origin;
+        o.column += static_cast<int>(column);
+        return o;
+      }
+      return scenario::Origin{scenario_file.string(), 0, 0};
+    };
+    const std::string key = from_command_line ? p : "sweep.metrics[" + std::to_string(i) + "]";
     for (std::size_t start = 0;;) {
       const std::size_t dot = p.find('.', start);
       const std::size_t end = dot == std::string::npos ? p.size() : dot;
       if (end == start) {
-        throw scenario::ScenarioError(scenario::Origin{file, 1, static_cast<int>(start) + 1}, p,
-                                      "a key path of metrics.json such as control or analysis.linear_step", "an empty path segment");
+        throw scenario::ScenarioError(origin_at(start), key, "a key path of metrics.json such as control or analysis.linear_step",
+                                      "an empty path segment");
       }
       if (dot == std::string::npos) break;
       start = dot + 1;
+    }
+    if (const auto problem = run::check_metric_prefix(experiment, p)) {
+      throw scenario::ScenarioError::with_message(origin_at(problem->segment_start), key, problem->message);
     }
   }
 }
@@ -61,17 +88,44 @@ void print_table(const run::SweepTable& table, const fs::path& csv) {
   std::vector<std::size_t> shown;
   for (std::size_t c = 0; c < table.first_metric_column; ++c) shown.push_back(c);
   std::vector<std::size_t> metrics;
-  for (std::size_t c = table.first_metric_column; c < table.first_metric_column + table.metric_columns; ++c) metrics.push_back(c);
-  std::stable_partition(metrics.begin(), metrics.end(), [&](std::size_t c) { return table.header[c].ends_with(".mean"); });
-  if (metrics.size() > kShownMetricColumns) metrics.resize(kShownMetricColumns);
-  std::sort(metrics.begin(), metrics.end());
+  for (const std::string_view headline : kHeadlineMetrics) {
+    for (std::size_t c = table.first_metric_column; c < table.first_metric_column + table.metric_columns; ++c)
+      if (table.header[c] == headline && metrics.size() < kShownMetricColumns) metrics.push_back(c);
+  }
+  std::vector<std::size_t> others;
+  for (std::size_t c = table.first_metric_column; c < table.first_metric_column + table.metric_columns; ++c)
+    if (std::find(metrics.begin(), metrics.end(), c) == metrics.end()) others.push_back(c);
+  std::stable_partition(others.begin(), others.end(), [&](std::size_t c) { return table.header[c].ends_with(".mean"); });
+  for (const std::size_t c : others)
+    if (metrics.size() < kShownMetricColumns) metrics.push_back(c);
   shown.insert(shown.end(), metrics.begin(), metrics.end());
-  shown.push_back(table.header.size() - 1);
+  const std::size_t status_column = table.header.size() - 1;
+  shown.push_back(status_column);
 
+  // A point whose run succeeded but some of whose movements failed (a joint limit) says so.
+  std::size_t failed_column = table.header.size(), movements_column = table.header.size();
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    if (table.header[c] == "control.failed") failed_column = c;
+    if (table.header[c] == "control.movements") movements_column = c;
+  }
+  auto status_text = [&](const std::vector<std::string>& row) {
+    std::string status = row[status_column];
+    if (status == "ok" && failed_column < row.size() && !row[failed_column].empty() && row[failed_column] != "0") {
+      status += " (" + row[failed_column] + (movements_column < row.size() ? " of " + row[movements_column] : std::string()) + " movements failed)";
+    }
+    return status;
+  };
+
+  // An empty metric cell of a successful point is a statistic over nothing (metrics.json null).
+  auto cell_text = [&](const std::vector<std::string>& row, std::size_t c) {
+    if (c == status_column) return status_text(row);
+    if (c >= table.first_metric_column && row[c].empty() && row[status_column] == "ok") return std::string("n/a");
+    return display_cell(row[c]);
+  };
   std::vector<std::size_t> width(shown.size());
   for (std::size_t s = 0; s < shown.size(); ++s) {
     width[s] = table.header[shown[s]].size();
-    for (const auto& row : table.rows) width[s] = std::max(width[s], display_cell(row[shown[s]]).size());
+    for (const auto& row : table.rows) width[s] = std::max(width[s], cell_text(row, shown[s]).size());
   }
   auto print_row = [&](auto cell) {
     std::string line;
@@ -83,7 +137,7 @@ void print_table(const run::SweepTable& table, const fs::path& csv) {
     std::cout << line << "\n";
   };
   print_row([&](std::size_t c) { return table.header[c]; });
-  for (const auto& row : table.rows) print_row([&](std::size_t c) { return display_cell(row[c]); });
+  for (const auto& row : table.rows) print_row([&](std::size_t c) { return cell_text(row, c); });
   if (table.metric_columns > kShownMetricColumns) {
     std::cout << "(" << table.metric_columns - kShownMetricColumns << " more metric columns in " << csv.string() << ")\n";
   }
@@ -105,8 +159,18 @@ int sweep_command(const SweepArgs& args) {
     // No --grid / --metrics: what the scenario file ships (sweep.grid, sweep.metrics), e.g.
     // Table X's lambda sweep.
     const scenario::Scenario shipped = scenario::load_scenario(args.scenario_file, args.set_overrides);
+    const bool metrics_from_command_line = !metrics.empty();
     if (metrics.empty()) metrics = shipped.sweep.metrics;
-    check_metric_prefixes(metrics);
+    // The default `control` is the closed loop's; other experiments have their own figures.
+    if (!metrics_from_command_line && metrics == scenario::SweepConfig{}.metrics) {
+      switch (shipped.experiment) {
+        case scenario::Experiment::kClosedLoop: break;
+        case scenario::Experiment::kPlantStep: metrics = {"analysis"}; break;
+        case scenario::Experiment::kDecoders: metrics = shipped.evaluation.decoders; break;
+        case scenario::Experiment::kSynth: metrics = {"sampling_rate_hz"}; break;
+      }
+    }
+    check_metric_prefixes(metrics, metrics_from_command_line, args.scenario_file, shipped.experiment);
     std::vector<std::string> grid = args.grid;
     if (grid.empty()) grid = shipped.sweep.grid;
     if (grid.empty()) {

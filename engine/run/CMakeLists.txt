@@ -3,6 +3,7 @@ bcisim_library(bcisim_run
   output_directory.cpp
   file_digest.cpp
   csv.cpp
+  metric_catalog.cpp
   sampled_metrics.cpp
   linear_analysis.cpp
   scenario_mapping.cpp

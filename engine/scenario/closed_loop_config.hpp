@@ -269,7 +269,9 @@ void visit_fields(V& v, SweepConfig& c) {
   v.string_list("grid", c.grid,
                 {.doc = "Grids of `bcisim sweep`, each \"key.path=v1,v2,...\" as --grid takes it (the first varies slowest)"});
   v.string_list("metrics", c.metrics,
-                {.min_size = 1, .doc = "metrics.json prefixes whose numeric leaves become sweep.csv columns when no --metrics is given"});
+                {.min_size = 1,
+                 .doc = "metrics.json prefixes whose numeric leaves become sweep.csv columns when no --metrics is given (the default control "
+                        "stands for the experiment's own figures: analysis for plant_step, the evaluated decoders for decoders)"});
 }
 
 }  // namespace bcisim::scenario

@@ -24,3 +24,6 @@ add_subdirectory(regression)
 bcisim_test(cli_safety_tests SOURCES cli_safety_test.cpp)
 target_compile_definitions(cli_safety_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(cli_safety_tests bcisim)
+
+# The metric catalog (what a sweep's --metrics is checked against) against the experiments' output.
+bcisim_test(metric_catalog_tests SOURCES metric_catalog_test.cpp LIBS bcisim_run bcisim_regression)

@@ -247,18 +247,32 @@ TEST(Sweep, PointsOfAnotherScenarioAreRecomputedNotReused) {
   EXPECT_NE(slurp(dir / "s" / "sweep.csv"), before);
 }
 
-TEST(Sweep, DefaultMetricsAreTheControlObject) {
-  // The plant experiment writes no "control" object: the CSV has the grid and status only, and
-  // stderr says how to choose other metrics.
+TEST(Sweep, DefaultMetricsAreTheExperimentsOwnFigures) {
+  // No --metrics and no sweep.metrics in the file: a plant_step sweep shows its analysis.
   const fs::path out = scratch("default_metrics") / "s";
   const Result r = run_cli("sweep " + kPlant + " --grid analysis.gain=1,2 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(slurp(out / "sweep.csv"), "analysis.gain,status\n1,ok\n2,ok\n");
-  EXPECT_NE(r.err.find("--metrics"), std::string::npos) << r.err;
+  const std::string csv = slurp(out / "sweep.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')).find("analysis.gain,analysis.crossing_frequency_rad_s,"), 0u) << csv;
+  EXPECT_NE(csv.find("analysis.stability_margin_gain"), std::string::npos) << csv;
   // A leaf prefix selects one column.
   const Result leaf = run_cli("sweep " + kPlant + " --grid analysis.gain=1,2 --metrics analysis.linear_step.gain --out " + out.string());
   ASSERT_EQ(leaf.exit_code, 0) << leaf.err;
   EXPECT_EQ(slurp(out / "sweep.csv"), "analysis.gain,analysis.linear_step.gain,status\n1,1.0,ok\n2,2.0,ok\n");
+}
+
+TEST(Sweep, AMisspelledMetricsPrefixIsBadInputBeforeAnythingRuns) {
+  const fs::path out = scratch("bad_metrics") / "s";
+  const Result r = run_cli("sweep " + kPlant + " --grid analysis.gain=1,2 --metrics analysis.linear_stp --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--metrics[1]:1:10: analysis.linear_stp: no metric 'linear_stp' under 'analysis' (did you mean 'linear_step'?)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // The closed loop's figures are not the plant's.
+  const Result control = run_cli("sweep " + kPlant + " --grid analysis.gain=1 --metrics control --out " + out.string());
+  EXPECT_EQ(control.exit_code, 2);
+  EXPECT_NE(control.err.find("no metric 'control'; there: scenario, experiment"), std::string::npos) << control.err;
 }
 
 TEST(Sweep, AFailedRunIsARowWithItsReasonAndEmptyValues) {
@@ -372,4 +386,24 @@ TEST(Sweep, TheShippedSsvepStrengthSweepUsesTheScenariosMetrics) {
     return std::stod(row.substr(a, row.find(',', a) - a));
   };
   EXPECT_GT(ca(strong), ca(weak) + 10.0) << weak << "\n" << strong;
+}
+
+TEST(Sweep, TheTableLeadsWithTableIXsFiguresAndSaysWhenMovementsFailed) {
+  // Link 3 starts 1.8 deg below its upper limit: a move up fails at the limit (the run is ok).
+  const fs::path out = scratch("headline") / "s";
+  const Result r = run_cli("sweep " + std::string(BCISIM_SOURCE_DIR) +
+                           "/scenarios/rakshit2020_proposed_oracle.yaml --grid task.trials=4,5 --set subjects.count=1 "
+                           "--set 'arm.home=[0, -20, 150, 0, 0, 0]' --set 'task.links=[\"3\"]' --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string header = r.out.substr(r.out.find('\n') + 1, r.out.find('\n', r.out.find('\n') + 1) - r.out.find('\n') - 1);
+  // (t_s has no column here: no movement settled in either point, so metrics.json has null.)
+  const std::vector<std::string> lead = {"task.trials", "control.ess_pct.mean", "control.overshoot_pct.mean", "control.success_pct",
+                                         "control.failed"};
+  std::size_t at = 0;
+  for (const std::string& column : lead) {
+    const std::size_t p = header.find(column, at);
+    ASSERT_NE(p, std::string::npos) << column << " not in order in: " << header;
+    at = p + column.size();
+  }
+  EXPECT_NE(r.out.find(" movements failed)"), std::string::npos) << r.out;
 }

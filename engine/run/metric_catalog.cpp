@@ -1,0 +1,97 @@
+#include "engine/run/metric_catalog.hpp"
+
+#include <algorithm>
+
+#include "engine/scenario/suggestion.hpp"
+
+namespace bcisim::run {
+namespace {
+
+std::vector<std::string_view> split(std::string_view path) {
+  std::vector<std::string_view> parts;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (dot == std::string_view::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+const std::vector<std::string_view> kPlantStep = {
+    "scenario", "experiment", "seed", "trials.total", "trials.failed",
+    "motor.voltage_v", "motor.step_time_s", "motor.final_time_s", "motor.final_speed_rad_s", "motor.final_angle_rad",
+    "motor.final_current_a", "motor.peak_current_a", "motor.steady_state_speed_rad_s_per_v",
+    "motor.expected_steady_state_speed_rad_s_per_v", "motor.speed_time_constant_s", "motor.speed_settling_time_2pct_s",
+    "motor.energy.electrical_input_j", "motor.energy.kinetic_stored_j", "motor.energy.magnetic_stored_j",
+    "motor.energy.resistive_loss_j", "motor.energy.viscous_loss_j", "motor.energy.balance_residual_j",
+    "motor.energy.balance_relative_error", "motor.solver.steps", "motor.solver.rhs_evaluations",
+    "motor.solver.jacobian_evaluations", "motor.solver.error_test_failures", "motor.solver.reinitializations",
+    "analysis.lambda_per_s", "analysis.delta_t_s", "analysis.coefficients", "analysis.stability_margin_gain",
+    "analysis.crossing_frequency_rad_s", "analysis.routh_stable_below_margin", "analysis.routh_stable_above_margin",
+    "analysis.linear_step.gain", "analysis.linear_step.stable", "analysis.linear_step.peak_overshoot_pct",
+    "analysis.linear_step.peak_time_s", "analysis.linear_step.rise_time_10_90_s", "analysis.linear_step.settling_time_2pct_s",
+    "analysis.linear_step.steady_state_error_pct"};
+
+const std::vector<std::string_view> kSynth = {"scenario", "experiment", "seed", "sampling_rate_hz", "population_seed"};
+
+// Per decoder family (ssvep, mi, p300): the figures of Table V and the classifier comparison.
+const std::vector<std::string_view> kDecoders = {
+    "scenario", "experiment", "seed", "subjects", "instances", "repetitions",
+    "*.ca", "*.ca_sd_over_subjects", "*.ca_fold_sd", "*.tpr", "*.fpr", "*.kappa", "*.time_s", "*.paper_ca",
+    "*.classifier_comparison.friedman_chi2", "*.classifier_comparison.critical_value", "*.classifier_comparison.reject_null"};
+
+const std::vector<std::string_view> kClosedLoop = {
+    "experiment", "strategy", "decoders", "decoder_sources.*", "arm", "subjects", "trials_per_subject",
+    "control.ess_pct.mean", "control.ess_pct.sd", "control.ess_pct.ci95", "control.ess_pct.n", "control.ess_pct.median",
+    "control.overshoot_pct.mean", "control.overshoot_pct.sd", "control.overshoot_pct.ci95", "control.overshoot_pct.n",
+    "control.overshoot_pct.median", "control.settling_s.mean", "control.settling_s.sd", "control.settling_s.ci95",
+    "control.settling_s.n", "control.settling_s.median", "control.never_settled", "control.success_pct", "control.movements",
+    "control.movements_with_motion", "control.failed", "control.crossings_seen", "control.crossings_unseen",
+    "control.detections_true", "control.detections_false", "control.crossings_missed",
+    "paper.table", "paper.ess_pct", "paper.overshoot_pct", "paper.settling_s", "paper.success_pct"};
+
+}  // namespace
+
+const std::vector<std::string_view>& metric_paths(scenario::Experiment experiment) {
+  switch (experiment) {
+    case scenario::Experiment::kPlantStep: return kPlantStep;
+    case scenario::Experiment::kSynth: return kSynth;
+    case scenario::Experiment::kDecoders: return kDecoders;
+    case scenario::Experiment::kClosedLoop: return kClosedLoop;
+  }
+  return kSynth;
+}
+
+std::optional<MetricPrefixProblem> check_metric_prefix(scenario::Experiment experiment, std::string_view prefix) {
+  const std::vector<std::string_view> wanted = split(prefix);
+  std::vector<std::vector<std::string_view>> candidates;
+  for (std::string_view p : metric_paths(experiment)) candidates.push_back(split(p));
+  std::size_t offset = 0;
+  for (std::size_t depth = 0; depth < wanted.size(); ++depth) {
+    std::vector<std::vector<std::string_view>> next;
+    std::vector<std::string> names;
+    for (const auto& c : candidates) {
+      if (c.size() <= depth) continue;
+      if (c[depth] == "*" || c[depth] == wanted[depth]) next.push_back(c);
+      if (c[depth] != "*" && std::find(names.begin(), names.end(), c[depth]) == names.end()) names.emplace_back(c[depth]);
+    }
+    if (next.empty()) {
+      MetricPrefixProblem problem;
+      problem.segment_start = offset;
+      const std::string known = std::string(prefix.substr(0, offset == 0 ? 0 : offset - 1));
+      problem.message = "no metric '" + std::string(wanted[depth]) + "'" + (known.empty() ? std::string() : " under '" + known + "'");
+      if (const auto match = scenario::closest_match(wanted[depth], names)) {
+        problem.message += " (did you mean '" + *match + "'?)";
+      } else if (!names.empty()) {
+        problem.message += "; there: ";
+        for (std::size_t i = 0; i < names.size(); ++i) problem.message += (i ? ", " : "") + names[i];
+      }
+      return problem;
+    }
+    candidates = std::move(next);
+    offset += wanted[depth].size() + 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace bcisim::run
