@@ -144,7 +144,12 @@ int subjects_command(const std::filesystem::path& file, const std::vector<std::s
   std::printf("\n");
   for (std::size_t r = 0; r < profiles.front().size(); ++r) {
     std::printf("%-26s %-6s", profiles.front()[r].name.c_str(), profiles.front()[r].unit.c_str());
-    for (const auto& p : profiles) std::printf(" %9.4g", p[r].value);
+    for (const auto& p : profiles) {
+      // Integers as integers (population_seed 20200303, not 2.02e+07).
+      const double v = p[r].value;
+      if (v == std::floor(v) && std::fabs(v) < 1e15) std::printf(" %9lld", static_cast<long long>(v));
+      else std::printf(" %9.4g", v);
+    }
     std::printf("\n");
   }
   std::fflush(stdout);

@@ -1,14 +1,47 @@
 // bcisim: the command-line front end (DESIGN.md, "Programs and files").
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "engine/cli/commands.hpp"
+#include "engine/run/build_info.hpp"
+
+namespace {
+
+// CLI11's PositiveNumber and Range let "nan" through (every comparison with NaN is false).
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) return std::string("expected a finite number, got " + text);
+      return std::string();
+    },
+    "FINITE");
+
+// A file the command will write: its folder must exist before any work starts.
+const CLI::Validator kWritableFileFolder(
+    [](std::string& text) {
+      const std::filesystem::path folder = std::filesystem::path(text).parent_path();
+      std::error_code ec;
+      if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) return "the folder " + folder.string() + " does not exist";
+      if (std::filesystem::is_directory(text, ec)) return text + " is a directory, expected a file name";
+      return std::string();
+    },
+    "FILE");
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace bcisim::cli;
   CLI::App app{"bcisim: deterministic discrete-event testbed for hybrid BCIs driving robot arms"};
+  app.name("bcisim");
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // --help shows each option's default
+  app.set_version_flag("--version", "bcisim " + bcisim::run::bcisim_version() + " (git " + bcisim::run::bcisim_revision() + ")",
+                       "Print the version and the git revision bcisim was built from");
 
   // run, and the commands bound to one experiment (synth, evaluate), take the same arguments.
   auto add_run_command = [&app](const char* name, const char* help, RunArgs& args) {
@@ -80,28 +113,35 @@ int main(int argc, char** argv) {
   analyze->require_subcommand(1);
   RootLocusArgs rl;
   auto* root_locus = analyze->add_subcommand("root-locus", "Stability margin on K of G1(s)G2(s) and its root locus");
-  root_locus->add_option("--lambda", rl.lambda_per_s, "Decay factor lambda, 1/s (eq. 11)")->check(CLI::PositiveNumber);
-  root_locus->add_option("--dt", rl.delta_t_s, "Delta T, s (eq. 14-17)")->check(CLI::PositiveNumber);
+  root_locus->add_option("--lambda", rl.lambda_per_s, "Decay factor lambda, 1/s (eq. 11)")->check(kFinite & CLI::PositiveNumber);
+  root_locus->add_option("--dt", rl.delta_t_s, "Delta T, s (eq. 14-17)")->check(kFinite & CLI::PositiveNumber);
   root_locus->add_option("--coefficients", rl.coefficients, "exact (Table I) or rounded_eq20 (eq. 20 as printed)")
       ->check(CLI::IsMember({"exact", "rounded_eq20"}));
-  root_locus->add_option("--k-max", rl.k_max, "Largest gain of the written locus")->check(CLI::PositiveNumber);
+  root_locus->add_option("--k-max", rl.k_max, "Largest gain of the written locus")->check(kFinite & CLI::PositiveNumber);
   root_locus->add_option("--points", rl.points, "Gains sampled in [0, k-max]")->check(CLI::Range(2, 1000000));
-  root_locus->add_option("--csv", rl.csv_path, "Write the locus (gain,branch,real,imag) and a .features.json sidecar");
+  root_locus->add_option("--csv", rl.csv_path, "Write the locus (gain,branch,real,imag) and a .features.json sidecar")->check(kWritableFileFolder);
 
   StepArgs st;
   auto* step = analyze->add_subcommand("step", "Step metrics of the linear closed loop K G1 G2 / (1 + K G1 G2)");
-  step->add_option("--K", st.gain, "Controller gain K = v0")->check(CLI::PositiveNumber)->required();
-  step->add_option("--lambda", st.lambda_per_s, "Decay factor lambda, 1/s")->check(CLI::PositiveNumber)->required();
-  step->add_option("--dt", st.delta_t_s, "Delta T, s")->check(CLI::PositiveNumber);
+  step->add_option("--K", st.gain, "Controller gain K = v0")->check(kFinite & CLI::PositiveNumber)->required();
+  step->add_option("--lambda", st.lambda_per_s, "Decay factor lambda, 1/s")->check(kFinite & CLI::PositiveNumber)->required();
+  step->add_option("--dt", st.delta_t_s, "Delta T, s")->check(kFinite & CLI::PositiveNumber);
   step->add_option("--coefficients", st.coefficients, "exact or rounded_eq20")->check(CLI::IsMember({"exact", "rounded_eq20"}));
-  step->add_option("--duration", st.duration_s, "Length of the response, s")->check(CLI::Range(1e-6, 1e5));
-  step->add_option("--sample", st.dt_s, "Sampling interval, s")->check(CLI::Range(1e-7, 1.0));
+  step->add_option("--duration", st.duration_s, "Length of the response, s")->check(kFinite & CLI::Range(1e-6, 1e5));
+  step->add_option("--sample", st.dt_s, "Sampling interval, s")->check(kFinite & CLI::Range(1e-7, 1.0));
 
+  if (argc == 1) {
+    // Bare `bcisim`: what it can do, not only that a subcommand is required.
+    std::cout << app.help();
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "bcisim: " << e.what() << "\n";

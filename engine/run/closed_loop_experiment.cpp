@@ -769,6 +769,13 @@ ControlAggregate aggregate(const std::vector<MovementRow>& rows) {
 
 std::string opt(const std::optional<double>& v, const char* fmt = "%.6g") { return v ? format_double(fmt, *v) : std::string(); }
 
+// An angle for trials.csv, deg: rounded to 1e-6 deg (the arm's angles are exact to about 1e-8 deg
+// at the closed loop's CVODE tolerances), so a link at rest at 0 prints 0, not -2.94748e-10.
+std::string angle_text(double deg) {
+  const double rounded = std::round(deg * 1e6) / 1e6 + 0.0;  // + 0.0: no "-0"
+  return format_double("%.10g", rounded);
+}
+
 std::string trials_csv(const std::vector<MovementRow>& rows) {
   std::string out =
       "movement,subject,trial,index,link,intended_link,status,decide_s,selected_s,motion_s,end_s,start_deg,target_deg,final_deg,"
@@ -781,8 +788,8 @@ std::string trials_csv(const std::vector<MovementRow>& rows) {
                   static_cast<unsigned long long>(r.trial), r.index, r.link, r.intended_link);
     out += head;
     out += csv_field(r.status) + "," + format_double("%.6g", r.decide_s) + "," + opt(r.selected_s) + "," + opt(r.motion_s) + "," +
-           format_double("%.6g", r.end_s) + "," + format_double("%.6g", r.start_deg) + "," + format_double("%.6g", r.target_deg) +
-           "," + format_double("%.6g", r.final_deg) + "," + format_double("%.6g", r.target_deg - r.start_deg) + ",";
+           format_double("%.6g", r.end_s) + "," + angle_text(r.start_deg) + "," + angle_text(r.target_deg) + "," + angle_text(r.final_deg) +
+           "," + angle_text(r.target_deg - r.start_deg) + ",";
     if (m) {
       out += format_double("%.6g", m->ess_pct) + "," + format_double("%.6g", m->overshoot_pct) + "," + opt(m->settling_s) + "," +
              (m->success ? "1" : "0") + "," + std::to_string(m->crossing_count()) + ",";

@@ -18,6 +18,7 @@ std::vector<std::string_view> split(std::string_view path) {
 }
 
 const std::vector<std::string_view> kPlantStep = {
+    "bcisim.version", "bcisim.revision",  // every metrics.json (run_scenario.cpp)
     "scenario", "experiment", "seed", "trials.total", "trials.failed",
     "motor.voltage_v", "motor.step_time_s", "motor.final_time_s", "motor.final_speed_rad_s", "motor.final_angle_rad",
     "motor.final_current_a", "motor.peak_current_a", "motor.steady_state_speed_rad_s_per_v",
@@ -32,15 +33,17 @@ const std::vector<std::string_view> kPlantStep = {
     "analysis.linear_step.peak_time_s", "analysis.linear_step.rise_time_10_90_s", "analysis.linear_step.settling_time_2pct_s",
     "analysis.linear_step.steady_state_error_pct"};
 
-const std::vector<std::string_view> kSynth = {"scenario", "experiment", "seed", "sampling_rate_hz", "population_seed"};
+const std::vector<std::string_view> kSynth = {"bcisim.version", "bcisim.revision", "scenario", "experiment", "seed", "sampling_rate_hz", "population_seed"};
 
 // Per decoder family (ssvep, mi, p300): the figures of Table V and the classifier comparison.
 const std::vector<std::string_view> kDecoders = {
+    "bcisim.version", "bcisim.revision",  // every metrics.json (run_scenario.cpp)
     "scenario", "experiment", "seed", "subjects", "instances", "repetitions",
     "*.ca", "*.ca_sd_over_subjects", "*.ca_fold_sd", "*.tpr", "*.fpr", "*.kappa", "*.time_s", "*.paper_ca",
     "*.classifier_comparison.friedman_chi2", "*.classifier_comparison.critical_value", "*.classifier_comparison.reject_null"};
 
 const std::vector<std::string_view> kClosedLoop = {
+    "bcisim.version", "bcisim.revision",  // every metrics.json (run_scenario.cpp)
     "experiment", "strategy", "decoders", "decoder_sources.*", "arm", "subjects", "trials_per_subject",
     "control.ess_pct.mean", "control.ess_pct.sd", "control.ess_pct.ci95", "control.ess_pct.n", "control.ess_pct.median",
     "control.overshoot_pct.mean", "control.overshoot_pct.sd", "control.overshoot_pct.ci95", "control.overshoot_pct.n",

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "engine/run/build_info.hpp"
 #include "engine/run/output_directory.hpp"
 #include "engine/run/closed_loop_experiment.hpp"
 #include "engine/run/decoders_experiment.hpp"
@@ -37,7 +38,11 @@ void write_output_directory(const scenario::Scenario& sc, const ExperimentOutput
   if (output.trace_csv) dir.write_file("trace.csv", *output.trace_csv);
   for (const auto& [name, bytes] : output.extra_files) dir.write_file(name, bytes);
   // metrics.json last: its presence in the staging directory means every other file is there.
-  dir.write_file("metrics.json", output.metrics.dump(2) + "\n");
+  // It starts with the bcisim that wrote it (build_info.hpp).
+  nlohmann::ordered_json metrics;
+  metrics["bcisim"] = {{"version", bcisim_version()}, {"revision", bcisim_revision()}};
+  for (const auto& [key, value] : output.metrics.items()) metrics[key] = value;
+  dir.write_file("metrics.json", metrics.dump(2) + "\n");
   dir.commit();
 }
 

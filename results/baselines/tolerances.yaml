@@ -3,14 +3,18 @@
 # regression", how to read the verdicts).
 #
 # Runs are deterministic: the same scenario and seed give the same bytes, with GCC or clang
-# (CI checks both). Every value is therefore compared exactly and no tolerance rule is needed.
-# Add one only for a figure that may move for a reason outside bcisim (a library update), e.g.
+# (CI checks both). Every value is therefore compared exactly; the one rule below is for the
+# revision, which is not a figure. Add one only for a figure that may move for a reason outside
+# bcisim (a library update), e.g.
 #   - metric: "plant.**"        # glob: * one path segment, ** any; quote it
 #     scenario: plant
 #     relative: 1.0e-9          # |now - baseline| <= max(absolute, relative * |baseline|)
 #   - metric: "files/**"        # the SHA-256 of every output file
 #     ignore: true              # shown, never a regression
-tolerances: []
+tolerances:
+  # The git revision a run was made with (metrics.json "bcisim"): it changes with every commit.
+  - metric: bcisim.revision
+    ignore: true
 
 # Is a moved mean outside its own noise? Welch's t-test between the baseline's and the run's
 # values behind the mean (trials.csv rows), shown beside the exact verdict; p < alpha is

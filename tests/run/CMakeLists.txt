@@ -27,3 +27,8 @@ add_dependencies(cli_safety_tests bcisim)
 
 # The metric catalog (what a sweep's --metrics is checked against) against the experiments' output.
 bcisim_test(metric_catalog_tests SOURCES metric_catalog_test.cpp LIBS bcisim_run bcisim_regression)
+
+# Command-line conventions: --version, bare bcisim, --help defaults, analyze's option checks.
+bcisim_test(cli_conventions_tests SOURCES cli_conventions_test.cpp LIBS bcisim_run)
+target_compile_definitions(cli_conventions_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
+add_dependencies(cli_conventions_tests bcisim)

@@ -75,7 +75,9 @@ TEST(Regress, AnUnchangedRunExitsZeroWithEveryValueEqual) {
   std::size_t values = 0;
   for (const json& s : report["scenarios"]) {
     for (const json& v : s["values"]) {
-      EXPECT_EQ(v["verdict"], "equal") << s["scenario"] << " " << v["path"];
+      // The git revision changes with every commit: tolerances.yaml ignores it.
+      if (v["path"] == "bcisim.revision") EXPECT_TRUE(v["verdict"] == "equal" || v["verdict"] == "ignored") << s["scenario"];
+      else EXPECT_EQ(v["verdict"], "equal") << s["scenario"] << " " << v["path"];
       ++values;
     }
   }
@@ -83,7 +85,8 @@ TEST(Regress, AnUnchangedRunExitsZeroWithEveryValueEqual) {
   // The synth baseline holds each EDF recording's digest; the closed loop has its noise tests.
   EXPECT_NE(value_of(report, "synth", "subjects[0].recording_sha256"), nullptr);
   EXPECT_NE(value_of(report, "synth", "files/s00/eeg.edf"), nullptr);
-  EXPECT_NE(r.out.find("closed_loop_mi_errp_oracle: 171 values: 171 equal; 4 significance tests -> ok"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("closed_loop_mi_errp_oracle: 173 values: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4 significance tests -> ok"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("control.ess_pct.mean"), std::string::npos);
   EXPECT_NE(r.out.find("inside noise (p = 1,"), std::string::npos);
   EXPECT_EQ(r.out.find("  changed"), std::string::npos);  // no row with that verdict
