@@ -272,7 +272,7 @@ TEST(Sweep, AMisspelledMetricsPrefixIsBadInputBeforeAnythingRuns) {
   // The closed loop's figures are not the plant's.
   const Result control = run_cli("sweep " + kPlant + " --grid analysis.gain=1 --metrics control --out " + out.string());
   EXPECT_EQ(control.exit_code, 2);
-  EXPECT_NE(control.err.find("no metric 'control'; there: scenario, experiment"), std::string::npos) << control.err;
+  EXPECT_NE(control.err.find("no metric 'control'; there: bcisim, scenario, experiment"), std::string::npos) << control.err;
 }
 
 TEST(Sweep, AFailedRunIsARowWithItsReasonAndEmptyValues) {
