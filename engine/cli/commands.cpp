@@ -12,6 +12,7 @@
 #include "engine/cli/terminal_progress.hpp"
 #include "engine/run/linear_analysis.hpp"
 #include "engine/run/run_scenario.hpp"
+#include "engine/scenario/document_loader.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "engine/run/scenario_mapping.hpp"
 #include "engine/run/text_format.hpp"
@@ -43,6 +44,12 @@ std::string polynomial_text(const plant::Polynomial& p) {
     }
   }
   return out.empty() ? "0" : out;
+}
+
+std::string experiment_name(scenario::Experiment e) {
+  for (const auto& choice : scenario::kExperimentChoices)
+    if (choice.value == e) return std::string(choice.name);
+  return "?";
 }
 
 scenario::Coefficients parse_coefficients(const std::string& s) {
@@ -82,9 +89,19 @@ int run_command(const RunArgs& args) {
   const std::filesystem::path out_dir = args.out_dir ? *args.out_dir : std::filesystem::path("results") / sc.name;
   try {
     if (args.required_experiment && sc.experiment != *args.required_experiment) {
-      std::cerr << args.scenario_file.string() << ": experiment: expected " << args.required_experiment_name
-                << " for this command, got another experiment (use bcisim run)\n";
+      // Located at the file's `experiment:` line (after `extends`), naming what was found.
+      const scenario::Tree tree = scenario::load_document(args.scenario_file);
+      const scenario::MapEntry* entry = tree.find("experiment");
+      const scenario::Origin where = entry != nullptr ? entry->value.origin : scenario::Origin{args.scenario_file.string(), 0, 0};
+      std::cerr << scenario::to_string(where) << ": experiment: expected " << args.required_experiment_name << " for bcisim "
+                << args.command << ", got " << experiment_name(sc.experiment) << " (bcisim run runs any experiment)\n";
       return kExitBadInput;
+    }
+    if (!sc.sweep.grid.empty()) {
+      std::cerr << "bcisim: note: " << args.scenario_file.string() << " has a sweep.grid (" << sc.sweep.grid.front()
+                << (sc.sweep.grid.size() > 1 ? ", ..." : "") << "); bcisim " << args.command
+                << " makes the one run of the file's own values; bcisim sweep " << args.scenario_file.string()
+                << " --out DIR runs the grid\n";
     }
     if (!accept_output_target(out_dir, run::inspect_output_target(out_dir), args.force, "replacing the earlier run there")) return kExitBadInput;
     // An interrupted run removes its staging directory: nothing incomplete is left, and an

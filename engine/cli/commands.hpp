@@ -23,6 +23,7 @@ struct RunArgs {
   // Set by commands bound to one experiment (`synth`): another experiment is bad input.
   std::optional<scenario::Experiment> required_experiment;
   std::string required_experiment_name;
+  std::string command = "run";  // as typed: run, synth, evaluate
 };
 int run_command(const RunArgs& args);
 int validate_command(const std::filesystem::path& scenario_file, const std::vector<std::string>& set_overrides);

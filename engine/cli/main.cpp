@@ -58,12 +58,14 @@ int main(int argc, char** argv) {
   RunArgs synth_args;
   synth_args.required_experiment = bcisim::scenario::Experiment::kSynth;
   synth_args.required_experiment_name = "synth";
+  synth_args.command = "synth";
   auto* synth = add_run_command(
       "synth", "Run a scripted protocol (experiment: synth) without decoder or robot: eeg.edf per subject, events.jsonl", synth_args);
 
   RunArgs evaluate_args;
   evaluate_args.required_experiment = bcisim::scenario::Experiment::kDecoders;
   evaluate_args.required_experiment_name = "decoders";
+  evaluate_args.command = "evaluate";
   auto* evaluate =
       add_run_command("evaluate", "Evaluate decoders offline (experiment: decoders): Tables IV, V, VIII, XIV-XVI", evaluate_args);
 

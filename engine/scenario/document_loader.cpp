@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -22,11 +23,45 @@ std::filesystem::path identity_of(const std::filesystem::path& file) {
   return error ? file.lexically_normal() : canonical;
 }
 
+// What is at a path that is not a regular file, for "expected a readable scenario file, got ...".
+std::string what_is_there(const std::filesystem::path& file) {
+  std::error_code error;
+  switch (std::filesystem::status(file, error).type()) {
+    case std::filesystem::file_type::not_found: return "no such file";
+    case std::filesystem::file_type::directory: return "a directory";
+    case std::filesystem::file_type::character:
+    case std::filesystem::file_type::block: return "a device, not a file";
+    case std::filesystem::file_type::fifo: return "a pipe, not a file";
+    case std::filesystem::file_type::socket: return "a socket, not a file";
+    default: return error ? "a path that cannot be read (" + error.message() + ")" : "no regular file";
+  }
+}
+
+// Binary data is not YAML: say so, instead of yaml-cpp's message about its first odd byte.
+void reject_binary(const std::string& text, const std::string& shown) {
+  const std::size_t nul = text.find('\0');
+  if (nul == std::string::npos) return;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+  throw ScenarioError(Origin{shown, line, 1}, "", "a scenario file (YAML text)",
+                      "binary data (a NUL byte on line " + std::to_string(line) + ")");
+}
+
+// yaml-cpp reports a tab in indentation as "illegal map value" or the like; name the tab.
+std::string tab_hint(const std::string& text, int error_line) {
+  std::istringstream lines(text);
+  std::string line;
+  for (int n = 1; std::getline(lines, line); ++n) {
+    if (n < error_line - 1 || n > error_line + 1) continue;
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (line.find('\t') < first) return " (line " + std::to_string(n) + " is indented with a tab: YAML allows only spaces in indentation)";
+  }
+  return {};
+}
+
 std::string read_text(const std::filesystem::path& file, const std::string& shown) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
-    throw ScenarioError(Origin{shown, 0, 0}, "", "a readable scenario file",
-                        "no such file");
+    throw ScenarioError(Origin{shown, 0, 0}, "", "a readable scenario file", what_is_there(file));
   }
   std::ifstream stream(file, std::ios::binary);
   if (!stream) {
@@ -35,6 +70,7 @@ std::string read_text(const std::filesystem::path& file, const std::string& show
   }
   std::ostringstream text;
   text << stream.rdbuf();
+  reject_binary(text.str(), shown);
   return text.str();
 }
 
@@ -46,7 +82,7 @@ Tree parse_text(const std::string& text, const std::string& shown) {
     const Origin origin = error.mark.is_null()
                               ? Origin{shown, 1, 1}
                               : Origin{shown, error.mark.line + 1, error.mark.column + 1};
-    throw ScenarioError::with_message(origin, "", "malformed YAML: " + error.msg);
+    throw ScenarioError::with_message(origin, "", "malformed YAML: " + error.msg + tab_hint(text, origin.line));
   }
   if (documents.empty() || documents.front().IsNull()) {
     throw ScenarioError(Origin{shown, 1, 1}, "", "a mapping of scenario keys at the top level",

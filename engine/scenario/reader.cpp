@@ -1,5 +1,6 @@
 #include "engine/scenario/reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -79,8 +80,8 @@ std::filesystem::path base_folder(const Origin& origin) {
 
 }  // namespace
 
-Reader::Reader(const Tree* map, std::string prefix, Origin where)
-    : map_(map), prefix_(std::move(prefix)), where_(std::move(where)) {}
+Reader::Reader(const Tree* map, std::string prefix, Origin where, std::vector<ScenarioError>* errors)
+    : map_(map), prefix_(std::move(prefix)), where_(std::move(where)), errors_(errors) {}
 
 std::string Reader::key_path(std::string_view name) const { return join_key_path(prefix_, name); }
 
@@ -94,7 +95,9 @@ Origin Reader::where_for(std::string_view name) const {
 const Tree* Reader::field(std::string_view name, bool required, const std::string& expected) const {
   const MapEntry* entry = map_ != nullptr ? map_->find(name) : nullptr;
   if (entry != nullptr) return &entry->value;
-  if (required) {
+  // A misspelt required key was already reported as unknown (with its did-you-mean): saying
+  // that it is also missing would be the same error twice.
+  if (required && !unknown_key_here_) {
     throw ScenarioError::with_message(where_, key_path(name),
                                       "missing required key '" + std::string(name) +
                                           "' (expected " + expected + ")");
@@ -112,12 +115,19 @@ const Tree* Reader::section_node(std::string_view name) const {
   return &entry->value;
 }
 
-void Reader::reject_unknown_keys(const std::vector<std::string>& allowed) const {
+void Reader::reject_unknown_keys(const std::vector<std::string>& allowed) {
   if (map_ == nullptr) return;
   for (const MapEntry& entry : map_->entries) {
+    if (std::find(allowed.begin(), allowed.end(), entry.key) == allowed.end()) unknown_key_here_ = true;
+    guard([&] { reject_if_unknown(entry, allowed); });
+  }
+}
+
+void Reader::reject_if_unknown(const MapEntry& entry, const std::vector<std::string>& allowed) const {
+  {
     bool known = false;
     for (const std::string& name : allowed) known = known || name == entry.key;
-    if (known) continue;
+    if (known) return;
     std::string message = "unknown key '" + entry.key + "'";
     if (std::optional<std::string> match = closest_match(entry.key, allowed)) {
       message += " (did you mean '" + *match + "'?)";
@@ -131,13 +141,21 @@ void Reader::reject_unknown_keys(const std::vector<std::string>& allowed) const 
   }
 }
 
+std::string Reader::describe_with_suggestion(const Tree& node, const std::vector<std::string>& choices) {
+  std::string text = describe(node);
+  if (node.kind == Tree::Kind::kScalar) {
+    if (const std::optional<std::string> match = closest_match(node.scalar, choices)) text += " (did you mean '" + *match + "'?)";
+  }
+  return text;
+}
+
 std::string Reader::one_of(const std::vector<std::string>& names) {
   std::string text = "one of ";
   for (std::size_t i = 0; i < names.size(); ++i) text += (i > 0 ? ", " : "") + names[i];
   return text;
 }
 
-void Reader::number(std::string_view name, double& value, const NumberSpec& spec) {
+void Reader::number_impl(std::string_view name, double& value, const NumberSpec& spec) {
   const std::string expected = expect_number(spec);
   const Tree* node = field(name, spec.required, expected);
   if (node == nullptr) return;
@@ -149,21 +167,21 @@ void Reader::number(std::string_view name, double& value, const NumberSpec& spec
   value = parsed;
 }
 
-void Reader::integer(std::string_view name, std::int64_t& value,
+void Reader::integer_impl(std::string_view name, std::int64_t& value,
                      const IntegerSpec<std::int64_t>& spec) {
   const std::string expected = expect_integer(spec);
   const Tree* node = field(name, spec.required, expected);
   if (node != nullptr) read_integer(node, key_path(name), value, spec, expected);
 }
 
-void Reader::integer(std::string_view name, std::uint64_t& value,
+void Reader::integer_impl(std::string_view name, std::uint64_t& value,
                      const IntegerSpec<std::uint64_t>& spec) {
   const std::string expected = expect_integer(spec);
   const Tree* node = field(name, spec.required, expected);
   if (node != nullptr) read_integer(node, key_path(name), value, spec, expected);
 }
 
-void Reader::boolean(std::string_view name, bool& value, const BoolSpec& spec) {
+void Reader::boolean_impl(std::string_view name, bool& value, const BoolSpec& spec) {
   const std::string expected = "a boolean (true or false)";
   const Tree* node = field(name, spec.required, expected);
   if (node == nullptr) return;
@@ -181,7 +199,7 @@ void Reader::boolean(std::string_view name, bool& value, const BoolSpec& spec) {
   throw ScenarioError(node->origin, key_path(name), expected, describe(*node));
 }
 
-void Reader::string(std::string_view name, std::string& value, const StringSpec& spec) {
+void Reader::string_impl(std::string_view name, std::string& value, const StringSpec& spec) {
   const Tree* node = field(name, spec.required, "a string");
   if (node == nullptr) return;
   if (node->kind != Tree::Kind::kScalar) {
@@ -193,13 +211,14 @@ void Reader::string(std::string_view name, std::string& value, const StringSpec&
     if (!known) {
       std::string expected = "one of ";
       for (std::size_t i = 0; i < spec.choices.size(); ++i) expected += std::string(i > 0 ? ", " : "") + std::string(spec.choices[i]);
-      throw ScenarioError(node->origin, key_path(name), expected, describe(*node));
+      const std::vector<std::string> choices(spec.choices.begin(), spec.choices.end());
+      throw ScenarioError(node->origin, key_path(name), expected, describe_with_suggestion(*node, choices));
     }
   }
   value = node->scalar;
 }
 
-void Reader::path(std::string_view name, std::filesystem::path& value, const PathSpec& spec) {
+void Reader::path_impl(std::string_view name, std::filesystem::path& value, const PathSpec& spec) {
   const std::string expected = "the path of an existing file (relative to the scenario file)";
   const Tree* node = field(name, spec.required, expected);
   if (node == nullptr) return;
@@ -217,7 +236,7 @@ void Reader::path(std::string_view name, std::filesystem::path& value, const Pat
   if (error) value = shown;
 }
 
-void Reader::number_list(std::string_view name, std::vector<double>& value,
+void Reader::number_list_impl(std::string_view name, std::vector<double>& value,
                          const NumberListSpec& spec) {
   const std::string expected = expect_number_list(spec);
   const Tree* node = field(name, spec.required, expected);
@@ -248,7 +267,7 @@ void Reader::number_list(std::string_view name, std::vector<double>& value,
   value = std::move(parsed);
 }
 
-void Reader::string_list(std::string_view name, std::vector<std::string>& value,
+void Reader::string_list_impl(std::string_view name, std::vector<std::string>& value,
                          const StringListSpec& spec) {
   const std::string expected = expect_string_list(spec);
   const Tree* node = field(name, spec.required, expected);
@@ -270,7 +289,10 @@ void Reader::string_list(std::string_view name, std::vector<std::string>& value,
     if (!spec.choices.empty()) {
       bool known = false;
       for (std::string_view choice : spec.choices) known = known || choice == item.scalar;
-      if (!known) throw ScenarioError(item.origin, item_path, expect_string_element(spec), describe(item));
+      if (!known) {
+        const std::vector<std::string> choices(spec.choices.begin(), spec.choices.end());
+        throw ScenarioError(item.origin, item_path, expect_string_element(spec), describe_with_suggestion(item, choices));
+      }
     }
     if (spec.unique) {
       for (std::size_t j = 0; j < parsed.size(); ++j) {

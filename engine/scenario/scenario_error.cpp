@@ -24,6 +24,23 @@ ScenarioError ScenarioError::with_message(Origin origin, std::string key_path,
   return ScenarioError(Parts{std::move(origin), std::move(key_path), {}, {}, std::move(message)});
 }
 
+ScenarioError ScenarioError::combined(const std::vector<ScenarioError>& errors) {
+  if (errors.size() == 1) return errors.front();
+  std::string text;
+  for (std::size_t i = 0; i < errors.size() && i < kMaxReported; ++i) {
+    if (i > 0) text += "\n";
+    text += errors[i].what();
+  }
+  if (errors.size() > kMaxReported) text += "\n... and " + std::to_string(errors.size() - kMaxReported) + " more errors";
+  const ScenarioError& first = errors.front();
+  ScenarioError e(Parts{first.origin_, first.key_path_, first.expected_, first.found_, first.message_});
+  e.text_ = text;
+  e.count_ = errors.size();
+  return e;
+}
+
+const char* ScenarioError::what() const noexcept { return text_.empty() ? std::runtime_error::what() : text_.c_str(); }
+
 ScenarioError::ScenarioError(Parts parts)
     : std::runtime_error(compose(parts.origin, parts.key_path, parts.message)),
       origin_(std::move(parts.origin)),

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "engine/scenario/origin.hpp"
 
@@ -16,6 +17,14 @@ class ScenarioError : public std::runtime_error {
   // For errors that are not a type/range mismatch (unknown key, duplicate key, cycle, malformed
   // YAML): what() = "file:line:col: key.path: <message>" (the key path is left out when empty).
   static ScenarioError with_message(Origin origin, std::string key_path, std::string message);
+
+  // Several independent errors of one file, as compilers report them: what() is one line per
+  // error (at most kMaxReported, then "... and N more errors"); origin() and key_path() are the
+  // first error's. `errors` must not be empty.
+  static ScenarioError combined(const std::vector<ScenarioError>& errors);
+  static constexpr std::size_t kMaxReported = 20;
+  std::size_t count() const { return count_; }  // errors it stands for (1 unless combined)
+  const char* what() const noexcept override;
 
   const Origin& origin() const { return origin_; }
   const std::string& key_path() const { return key_path_; }
@@ -36,6 +45,8 @@ class ScenarioError : public std::runtime_error {
   explicit ScenarioError(Parts parts);
 
   Origin origin_;
+  std::size_t count_ = 1;
+  std::string text_;  // combined(): every error's line
   std::string key_path_;
   std::string expected_;
   std::string found_;

@@ -104,3 +104,18 @@ TEST(CliConventions, TrialsAnglesCarryNoSolverNoise) {
   }
   EXPECT_TRUE(some_zero);  // link 2 starts at its home angle 0 deg
 }
+
+TEST(CliConventions, AWrongExperimentIsNamedAtItsLine) {
+  const CliResult r = cli("evaluate " + kSource + "/scenarios/rakshit2020_proposed.yaml --out " + (scratch("wrong") / "x").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("rakshit2020_proposed.yaml:15:13: experiment: expected decoders for bcisim evaluate, got closed_loop"), std::string::npos)
+      << r.err;
+}
+
+TEST(CliConventions, RunSaysItIgnoresTheFilesSweepGrid) {
+  const CliResult r = cli("run " + kSource + "/scenarios/rakshit2020_lambda_sweep.yaml --set subjects.count=1 --set task.trials=1 --set arm.kind=none --out " +
+                          (scratch("grid") / "run").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("has a sweep.grid (controller.lambda=0.1,0.5,1); bcisim run makes the one run of the file's own values"), std::string::npos)
+      << r.err;
+}

@@ -218,5 +218,58 @@ TEST_F(ErrorsTest, ErrorCarriesItsParts) {
   }
 }
 
+// ---- Messages that say what is wrong (issue 11, item 6) ----------------------------------------
+
+TEST_F(ErrorsTest, ADirectoryOrADeviceIsNamedForWhatItIs) {
+  EXPECT_EQ(error_of([] { load_scenario("/tmp"); }), "/tmp: expected a readable scenario file, got a directory");
+  EXPECT_EQ(error_of([] { load_scenario("/dev/null"); }), "/dev/null: expected a readable scenario file, got a device, not a file");
+  EXPECT_EQ(error_of([] { load_scenario("/nonexistent.yaml"); }), "/nonexistent.yaml: expected a readable scenario file, got no such file");
+}
+
+TEST_F(ErrorsTest, BinaryDataIsSaidToBeBinary) {
+  static const char kBytes[] = "name: t\nexperiment: plant_step\n\x7f" "ELF\0\x01\x02";
+  const std::string message = load_error(std::string(kBytes, sizeof kBytes - 1));
+  EXPECT_EQ(message, file() + ":3:1: expected a scenario file (YAML text), got binary data (a NUL byte on line 3)");
+}
+
+TEST_F(ErrorsTest, ATabInTheIndentationIsNamed) {
+  const std::string message = load_error("name: t\nexperiment: plant_step\nplant:\n\tmotor: 1\n");
+  EXPECT_NE(message.find("malformed YAML"), std::string::npos) << message;
+  EXPECT_NE(message.find("(line 4 is indented with a tab: YAML allows only spaces in indentation)"), std::string::npos) << message;
+}
+
+TEST_F(ErrorsTest, AMisspeltChoiceSuggestsTheClosest) {
+  const std::string message = load_error(std::string(kMinimal) + "analysis:\n  coefficients: exakt\n");
+  EXPECT_EQ(message, file() + ":4:17: analysis.coefficients: expected one of exact, rounded_eq20, got exakt (did you mean 'exact'?)");
+}
+
+TEST_F(ErrorsTest, EveryIndependentErrorIsReportedOnALineOfItsOwn) {
+  const std::string message = load_error(
+      "name: t\n"
+      "experiment: plant_step\n"
+      "seed: -1\n"
+      "plant:\n"
+      "  motor:\n"
+      "    armature_resistance: -3\n"
+      "analysis:\n"
+      "  lamda: 2\n");
+  EXPECT_EQ(message, file() + ":3:7: seed: expected an integer >= 0, got -1\n" + file() +
+                         ":6:26: plant.motor.armature_resistance: expected a number > 0 (ohm), got -3\n" + file() +
+                         ":8:3: analysis.lamda: unknown key 'lamda' (did you mean 'lambda'?)");
+}
+
+TEST_F(ErrorsTest, AMisspeltRequiredKeyIsOneErrorNotTwo) {
+  const std::string message = load_error("nme: t\nexperiment: plant_step\n");
+  EXPECT_EQ(message, file() + ":1:1: nme: unknown key 'nme' (did you mean 'name'?)");
+}
+
+TEST_F(ErrorsTest, ManyErrorsAreCappedWithACount) {
+  std::string text = std::string(kMinimal);
+  for (int i = 0; i < 25; ++i) text += "unknown_key_" + std::to_string(i) + ": 1\n";
+  const std::string message = load_error(text);
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 20);  // 20 errors, then the count
+  EXPECT_NE(message.find("... and 5 more errors"), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace bcisim::scenario

@@ -55,12 +55,13 @@ TEST_F(StringListTest, ReadsListsAndDefaults) {
 }
 
 TEST_F(StringListTest, UnknownElementIsReportedAtTheElement) {
-  EXPECT_EQ(load_error("channels: [Cz, C9]\n"), file() + ":1:16: channels[1]: expected one of Fz, Cz, Pz, O1, got C9");
+  EXPECT_EQ(load_error("channels: [Cz, C9]\n"), file() + ":1:16: channels[1]: expected one of Fz, Cz, Pz, O1, got C9 (did you mean 'Cz'?)");
 }
 
 TEST_F(StringListTest, StringWithChoices) {
   EXPECT_EQ(load("reference: O1\n").reference, "O1");
-  EXPECT_EQ(load_error("reference: X1\n"), file() + ":1:12: reference: expected one of Fz, Cz, Pz, O1, got X1");
+  EXPECT_EQ(load_error("reference: X1\n"), file() + ":1:12: reference: expected one of Fz, Cz, Pz, O1, got X1 (did you mean 'O1'?)");
+  EXPECT_EQ(load_error("reference: Xyz9\n"), file() + ":1:12: reference: expected one of Fz, Cz, Pz, O1, got Xyz9");  // nothing close
   EXPECT_NE(document_config<Config>().find("| `reference` | One electrode |  | `\"Cz\"` | `Fz`, `Cz`, `Pz`, `O1` |"), std::string::npos)
       << document_config<Config>();
 }
