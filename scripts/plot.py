@@ -47,6 +47,42 @@ def default_features_path(csv_path):
     return stem + ".features.json"
 
 
+def _branch_label(b, pts):
+    """A branch by the open-loop pole it leaves at K = 0 (legend: which curve is which)."""
+    _, re0, im0 = pts[0]
+    start = f"{re0:.3g}" if abs(im0) < 1e-9 else f"{re0:.3g}{im0:+.3g}j"
+    return f"branch {b}, from the pole at {start}"
+
+
+def _draw_locus(ax, branches, features, colors, with_labels):
+    for i, b in enumerate(sorted(branches)):
+        pts = branches[b]
+        ax.plot([p[1] for p in pts], [p[2] for p in pts], lw=1.4, color=colors[i % len(colors)],
+                label=_branch_label(b, pts) if with_labels else None)
+    if features:
+        poles = features.get("open_loop_poles", [])
+        zeros = features.get("open_loop_zeros", [])
+        if poles:
+            # Hollow markers, drawn under the branches' ends: a branch near a pole stays visible.
+            ax.plot([p[0] for p in poles], [p[1] for p in poles], "x", color="k", ms=8, mew=1.2,
+                    label="open-loop poles" if with_labels else None, zorder=1)
+        if zeros:
+            ax.plot([z[0] for z in zeros], [z[1] for z in zeros], "o", mfc="none", mec="k",
+                    ms=8, mew=1.2, label="open-loop zeros" if with_labels else None, zorder=1)
+        margin = features.get("margin", {})
+        if margin.get("ok"):
+            pm = margin.get("poles_at_margin", [])
+            if pm:
+                closest = min(abs(p[0]) for p in pm)
+                cross = [p for p in pm if abs(p[0]) <= closest + 1e-9 * (1 + closest)]
+                w = margin.get("crossing_frequency_rad_s", 0.0)
+                ax.plot([0.0 for _ in cross], [p[1] for p in cross], "r*", ms=13,
+                        label=f"K* = {margin['gain']:.4g}, ω = ±{w:.3g} rad/s" if with_labels else None)
+    ax.axhline(0.0, color="0.6", lw=0.7)
+    ax.axvline(0.0, color="0.6", lw=0.7)
+    ax.grid(True, lw=0.4, alpha=0.6)
+
+
 def plot_root_locus(args):
     branches = read_locus_csv(args.csv)
     features_path = args.features or default_features_path(args.csv)
@@ -57,46 +93,34 @@ def plot_root_locus(args):
     elif args.features:
         raise FileNotFoundError(features_path)
 
-    fig, ax = plt.subplots(figsize=(7.5, 6.0))
-    for b in sorted(branches):
-        pts = branches[b]
-        ax.plot([p[1] for p in pts], [p[2] for p in pts], lw=1.4, label=f"branch {b}")
-    if features:
-        poles = features.get("open_loop_poles", [])
-        zeros = features.get("open_loop_zeros", [])
-        if poles:
-            ax.plot([p[0] for p in poles], [p[1] for p in poles], "kx", ms=10, mew=2,
-                    label="open-loop poles")
-        if zeros:
-            ax.plot([z[0] for z in zeros], [z[1] for z in zeros], "o", mfc="none", mec="k",
-                    ms=9, mew=1.8, label="open-loop zeros")
-        margin = features.get("margin", {})
-        if margin.get("ok"):
-            pm = margin.get("poles_at_margin", [])
-            # The crossing pair: the closed-loop poles at K* nearest the imaginary axis.
-            if pm:
-                closest = min(abs(p[0]) for p in pm)
-                cross = [p for p in pm if abs(p[0]) <= closest + 1e-9 * (1 + closest)]
-                ax.plot([0.0 for _ in cross], [p[1] for p in cross], "r*", ms=14,
-                        label=f"crossing K* = {margin['gain']:.4g}")
-                w = margin.get("crossing_frequency_rad_s", 0.0)
-                ax.annotate(f"K* = {margin['gain']:.4g}\nω = ±{w:.3g} rad/s", xy=(0.0, w),
-                            xytext=(10, 10), textcoords="offset points", color="r")
-    ax.axhline(0.0, color="0.6", lw=0.7)
-    ax.axvline(0.0, color="0.6", lw=0.7)
+    # Two panels: the whole locus, and a zoom on the poles and zero near the origin (where
+    # the slow branches would otherwise hide under the markers).
+    fig, (ax, zoom) = plt.subplots(1, 2, figsize=(12.0, 5.6), gridspec_kw={"width_ratios": [3, 2]})
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    _draw_locus(ax, branches, features, colors, with_labels=True)
+    _draw_locus(zoom, branches, features, colors, with_labels=False)
     if args.xlim:
         ax.set_xlim(*args.xlim)
     if args.ylim:
         ax.set_ylim(*args.ylim)
-    ax.set_xlabel("Real axis (1/s)")
-    ax.set_ylabel("Imaginary axis (rad/s)")
-    ax.set_title(args.title)
-    ax.grid(True, lw=0.4, alpha=0.6)
-    ax.legend(loc="best", fontsize=8)
+    zoom.set_xlim(*args.zoom_xlim)
+    zoom.set_ylim(*args.zoom_ylim)
+    for a in (ax, zoom):
+        a.set_xlabel("Real axis (1/s)")
+        a.set_ylabel("Imaginary axis (rad/s)")
+    zoom.set_title(f"near the origin: Re in [{args.zoom_xlim[0]:g}, {args.zoom_xlim[1]:g}]", fontsize=10)
+    title = args.title
+    loop = (features or {}).get("loop")
+    if loop:
+        coefficients = "Table I coefficients" if loop.get("coefficients") == "exact" else "eq. (20) coefficients as printed"
+        title += f", λ = {loop['lambda_per_s']:g} 1/s, ΔT = {loop['delta_t_s']:g} s ({coefficients})"
+    fig.suptitle(title)
+    # The legend below the axes, so that it never covers the locus or the K* label.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=8, frameon=False)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=args.dpi)
+    fig.savefig(args.out, dpi=args.dpi, bbox_inches="tight")
     plt.close(fig)
-    print(f"wrote {args.out}")
+    print(f"wrote {args.out}: {len(branches)} branches; title: {title}")
     return 0
 
 
@@ -108,6 +132,10 @@ def add_root_locus_parser(subparsers):
     p.add_argument("--title", default="Root locus of G1(s) G2(s)")
     p.add_argument("--xlim", type=float, nargs=2, metavar=("MIN", "MAX"))
     p.add_argument("--ylim", type=float, nargs=2, metavar=("MIN", "MAX"))
+    p.add_argument("--zoom-xlim", type=float, nargs=2, metavar=("MIN", "MAX"), default=(-6.0, 1.0),
+                   help="real-axis range of the zoomed panel (default -6 1)")
+    p.add_argument("--zoom-ylim", type=float, nargs=2, metavar=("MIN", "MAX"), default=(-4.0, 4.0),
+                   help="imaginary-axis range of the zoomed panel (default -4 4)")
     p.add_argument("--dpi", type=int, default=150)
     p.set_defaults(func=plot_root_locus)
 
@@ -277,6 +305,10 @@ def read_movement_events(path, movement):
 
 def plot_movement(args):
     trace_path = os.path.join(args.run_dir, "trace.csv")
+    if not os.path.isfile(trace_path):
+        print(f"plot.py movement: {args.run_dir} has no trace.csv: the run recorded no trace; run the "
+              f"scenario again with --set trace.enabled=true", file=sys.stderr)
+        return 2
     movements = read_trace_csv(trace_path)
     if not movements:
         print(f"plot.py movement: {trace_path} has no samples", file=sys.stderr)

@@ -206,7 +206,7 @@ int analyze_root_locus_command(const RootLocusArgs& a) {
             << (margin.routh_stable_above ? "STABLE" : "unstable") << " at K*(1+1e-6)\n";
   if (a.csv_path) {
     const auto locus = plant::root_locus(ol, plant::linear_gains(0.0, a.k_max, a.points));
-    if (const auto err = plant::write_root_locus_files(*a.csv_path, ol, locus, margin)) {
+    if (const auto err = plant::write_root_locus_files(*a.csv_path, ol, locus, margin, plant::LoopDescription{a.lambda_per_s, a.delta_t_s, a.coefficients})) {
       std::cerr << "bcisim: " << *err << "\n";
       return kExitRunFailed;
     }

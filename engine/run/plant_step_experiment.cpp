@@ -161,7 +161,9 @@ ExperimentOutput run_plant_step(const scenario::Scenario& sc) {
                                          plant::linear_gains(0.0, sc.analysis.root_locus.k_max, static_cast<int>(sc.analysis.root_locus.points)));
     std::ostringstream csv, features;
     plant::write_root_locus_csv(csv, locus);
-    plant::write_root_locus_features_json(features, la.open_loop_without_gain, la.margin);
+    plant::write_root_locus_features_json(features, la.open_loop_without_gain, la.margin,
+                                          plant::LoopDescription{sc.analysis.lambda, sc.analysis.delta_t,
+                                                                 sc.analysis.coefficients == scenario::Coefficients::kExact ? "exact" : "rounded_eq20"});
     out.extra_files.emplace_back("root_locus.csv", csv.str());
     out.extra_files.emplace_back("root_locus.features.json", features.str());
   }

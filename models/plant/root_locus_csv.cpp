@@ -62,7 +62,7 @@ void write_root_locus_csv(std::ostream& out, const std::vector<RootLocusPoint>& 
 }
 
 void write_root_locus_features_json(std::ostream& out, const TransferFunction& open_loop,
-                                    const StabilityMargin& margin) {
+                                    const StabilityMargin& margin, const std::optional<LoopDescription>& loop) {
   out << "{\n"
       << "  \"format\": \"bcisim-root-locus-features/1\",\n"
       << "  \"open_loop_poles\": " << json_complex_list(open_loop.poles()) << ",\n"
@@ -74,8 +74,12 @@ void write_root_locus_features_json(std::ostream& out, const TransferFunction& o
       << ",\n"
       << "    \"poles_at_margin\": " << json_complex_list(margin.poles_at_margin) << ",\n"
       << "    \"error\": " << json_string(margin.error) << "\n"
-      << "  }\n"
-      << "}\n";
+      << "  }";
+  if (loop) {
+    out << ",\n  \"loop\": {\"lambda_per_s\": " << json_number(loop->lambda_per_s) << ", \"delta_t_s\": " << json_number(loop->delta_t_s)
+        << ", \"coefficients\": " << json_string(loop->coefficients) << "}";
+  }
+  out << "\n}\n";
 }
 
 std::string root_locus_features_path(const std::string& csv_path) {
@@ -89,7 +93,8 @@ std::string root_locus_features_path(const std::string& csv_path) {
 std::optional<std::string> write_root_locus_files(const std::string& csv_path,
                                                   const TransferFunction& open_loop,
                                                   const std::vector<RootLocusPoint>& locus,
-                                                  const StabilityMargin& margin) {
+                                                  const StabilityMargin& margin,
+                                                  const std::optional<LoopDescription>& loop) {
   {
     std::ofstream csv(csv_path);
     if (!csv) return "cannot open " + csv_path + " for writing";
@@ -99,7 +104,7 @@ std::optional<std::string> write_root_locus_files(const std::string& csv_path,
   const std::string json_path = root_locus_features_path(csv_path);
   std::ofstream json(json_path);
   if (!json) return "cannot open " + json_path + " for writing";
-  write_root_locus_features_json(json, open_loop, margin);
+  write_root_locus_features_json(json, open_loop, margin, loop);
   if (!json) return "write failed: " + json_path;
   return std::nullopt;
 }

@@ -11,7 +11,9 @@
 //      { "format": "bcisim-root-locus-features/1",
 //        "open_loop_poles": [[re, im], ...], "open_loop_zeros": [[re, im], ...],
 //        "margin": { "ok": true, "gain": K*, "crossing_frequency_rad_s": ω*,
-//                    "poles_at_margin": [[re, im], ...], "error": "" } }
+//                    "poles_at_margin": [[re, im], ...], "error": "" },
+//        "loop": { "lambda_per_s": λ, "delta_t_s": ΔT, "coefficients": "exact" } }   (when known:
+//        what the locus is of, for the plot's title)
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -22,9 +24,16 @@
 
 namespace bcisim::plant {
 
+// The loop a locus is of (Section IV: G1(s) of eq. (17) with lambda and Delta T).
+struct LoopDescription {
+  double lambda_per_s = 0.0;
+  double delta_t_s = 0.0;
+  std::string coefficients;  // "exact" (Table I) or "rounded_eq20"
+};
+
 void write_root_locus_csv(std::ostream& out, const std::vector<RootLocusPoint>& locus);
 void write_root_locus_features_json(std::ostream& out, const TransferFunction& open_loop,
-                                    const StabilityMargin& margin);
+                                    const StabilityMargin& margin, const std::optional<LoopDescription>& loop = std::nullopt);
 
 // "results/locus.csv" -> "results/locus.features.json".
 std::string root_locus_features_path(const std::string& csv_path);
@@ -33,6 +42,7 @@ std::string root_locus_features_path(const std::string& csv_path);
 std::optional<std::string> write_root_locus_files(const std::string& csv_path,
                                                   const TransferFunction& open_loop,
                                                   const std::vector<RootLocusPoint>& locus,
-                                                  const StabilityMargin& margin);
+                                                  const StabilityMargin& margin,
+                                                  const std::optional<LoopDescription>& loop = std::nullopt);
 
 }  // namespace bcisim::plant

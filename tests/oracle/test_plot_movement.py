@@ -102,6 +102,16 @@ def main():
     if r.returncode != 2 or "movements: 1, 2" not in r.stderr or os.path.exists(missing):
         failures.append(f"missing movement: exit {r.returncode}, stderr {r.stderr!r}")
 
+    # A run without trace.csv (trace.enabled is off by default): exit 2 saying how to get one,
+    # no Python traceback.
+    no_trace = os.path.join(scratch, "run_without_trace")
+    os.makedirs(no_trace)
+    with open(os.path.join(no_trace, "events.jsonl"), "w") as f:
+        f.write("")
+    r = plot(plot_py, no_trace, "--out", os.path.join(scratch, "none.png"))
+    if r.returncode != 2 or "--set trace.enabled=true" not in r.stderr or "Traceback" in r.stderr:
+        failures.append(f"run without trace.csv: exit {r.returncode}, stderr {r.stderr!r}")
+
     for f in failures:
         print("FAIL:", f)
     if not failures:
