@@ -158,7 +158,7 @@ int regress_command(const RegressArgs& args) {
     fs::create_directories(args.out_dir / "logs");
     for (const char* name : {"report.md", "junit.xml", "regress.json"}) fs::remove(args.out_dir / name);
 
-    std::cerr << "regress: running " << suite.size() << " scenarios of " << args.suite_dir.string() << ", " << std::min<std::size_t>(suite.size(), static_cast<std::size_t>(args.jobs))
+    std::cerr << "regress: running " << run::count_of(suite.size(), "scenario", "scenarios") << " of " << args.suite_dir.string() << ", " << std::min<std::size_t>(suite.size(), static_cast<std::size_t>(args.jobs))
               << " at a time\n";
     // SIGINT / SIGTERM: stop the runs; no report, no baseline is written.
     ChildGroup children;
@@ -209,7 +209,7 @@ int regress_command(const RegressArgs& args) {
       for (const std::string& r : retired) line += "; " + r + ": removed";
       line += ")";
       update_baselines(args.baselines_dir, updates, retired, line);
-      std::cout << "regress: baselines updated in " << args.baselines_dir.string() << " (" << updates.size() << " scenarios";
+      std::cout << "regress: baselines updated in " << args.baselines_dir.string() << " (" << run::count_of(updates.size(), "scenario", "scenarios");
       if (!retired.empty()) std::cout << ", " << retired.size() << " retired";
       std::cout << "); " << (args.baselines_dir / "CHANGES.md").string() << ": " << line << "\n";
       return kExitOk;

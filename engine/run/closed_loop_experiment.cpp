@@ -804,8 +804,6 @@ std::string trials_csv(const std::vector<MovementRow>& rows) {
   return out;
 }
 
-std::string plural(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
-
 // The Table IX summary printed by `bcisim run`. A statistic over no movement is "n/a", never a
 // number that looks like a perfect result; every mean and median states its n.
 std::string closed_loop_summary(const scenario::Scenario& sc, const ControlAggregate& a, const PaperFigures& paper) {
@@ -820,8 +818,8 @@ std::string closed_loop_summary(const scenario::Scenario& sc, const ControlAggre
   };
   const auto count = static_cast<std::size_t>(sc.subjects.count), trials = static_cast<std::size_t>(sc.task.trials);
   std::string out = "Closed loop (" + sc.controller.strategy + ", " + sc.online.source + " decoders, arm " + sc.arm.kind + "): " +
-                    plural(count, "subject", "subjects") + " x " + plural(trials, "trial", "trials") + ", " +
-                    plural(a.movements, "movement", "movements") + " (" + std::to_string(a.with_motion) + " moved, " +
+                    count_of(count, "subject", "subjects") + " x " + count_of(trials, "trial", "trials") + ", " +
+                    count_of(a.movements, "movement", "movements") + " (" + std::to_string(a.with_motion) + " moved, " +
                     std::to_string(a.failed) + " failed)\n";
   out += "Table IX         mean    median   n                           paper\n";
   const std::string moved = "of " + std::to_string(a.with_motion) + " that moved";
@@ -832,7 +830,7 @@ std::string closed_loop_summary(const scenario::Scenario& sc, const ControlAggre
   sr.mean = a.success;
   sr.n = a.movements;
   if (a.movements == 0) sr.mean.reset();
-  std::string sr_line = line("SR (%)   ", sr, "of " + plural(a.movements, "movement", "movements"), paper.success_pct);
+  std::string sr_line = line("SR (%)   ", sr, "of " + count_of(a.movements, "movement", "movements"), paper.success_pct);
   // SR is a rate over every movement: no median.
   const std::size_t median_at = std::string("  SR (%)   ").size() + 10;
   sr_line.replace(median_at, 10, std::string(10, ' '));

@@ -159,7 +159,7 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Pro
   out.metrics["instances"] = instances;
   out.metrics["repetitions"] = repetitions;
   std::string& s = out.summary;
-  s += sc.name + " (decoders), seed " + std::to_string(sc.seed) + ": " + std::to_string(sc.subjects.count) + " subjects, " +
+  s += sc.name + " (decoders), seed " + std::to_string(sc.seed) + ": " + count_of(static_cast<std::size_t>(sc.subjects.count), "subject", "subjects") + ", " +
        std::to_string(repetitions) + " calibration repetitions, " + std::to_string(instances) + " instances (train 6, test 1, rotated)\n";
   s += "\nTable V: per decoder, mean over subjects (pooled test folds); time = modelled processing time\n";
   s += "  decoder   CA %   (paper)  SD over folds  TPR    FPR    kappa  time s";

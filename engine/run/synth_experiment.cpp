@@ -137,7 +137,7 @@ ExperimentOutput run_synth(const scenario::Scenario& sc, OutputDirectory* files,
   out.metrics["population_seed"] = sc.subjects.population_seed;
   ordered_json subjects = ordered_json::array();
   out.trials_csv = "subject,recording,status\n";
-  out.summary = sc.name + " (synth), seed " + std::to_string(sc.seed) + ": " + std::to_string(sc.subjects.count) + " subjects, " +
+  out.summary = sc.name + " (synth), seed " + std::to_string(sc.seed) + ": " + count_of(static_cast<std::size_t>(sc.subjects.count), "subject", "subjects") + ", " +
                 std::to_string(sc.eeg.channels.size()) + " channels at " + std::to_string(sc.eeg.sampling_rate) + " Hz, " +
                 std::to_string(sc.calibration.repetitions) + " repetitions of the Section V.B session\n";
   for (std::int64_t i = 0; i < sc.subjects.count; ++i) {

@@ -79,7 +79,7 @@ constexpr std::size_t kShownRowsPerScenario = 40;
 std::string scenario_summary(const ScenarioComparison& s) {
   if (s.missing_baseline) return "NO BASELINE: " + s.failure;
   if (!s.failure.empty()) return "FAILED: " + s.failure;
-  std::string t = std::to_string(s.values.size()) + " values: " + std::to_string(s.count(Verdict::kEqual)) + " equal";
+  std::string t = count_of(s.values.size(), "value", "values") + ": " + std::to_string(s.count(Verdict::kEqual)) + " equal";
   for (const Verdict v : {Verdict::kWithinTolerance, Verdict::kIgnored, Verdict::kChanged, Verdict::kAdded, Verdict::kRemoved}) {
     if (const std::size_t n = s.count(v); n > 0) t += ", " + std::to_string(n) + " " + to_string(v);
   }
@@ -177,7 +177,7 @@ std::string text_report(const SuiteReport& r, bool all) {
   }
   std::size_t regressed = 0;
   for (const ScenarioComparison& s : r.scenarios) regressed += s.regressed() ? 1 : 0;
-  out += "regress: " + std::to_string(r.scenarios.size()) + " scenarios, " + std::to_string(regressed) + " regressed";
+  out += "regress: " + count_of(r.scenarios.size(), "scenario", "scenarios") + ", " + std::to_string(regressed) + " regressed";
   if (!r.wall_s.empty()) out += ", " + format_double("%.1f", std::accumulate(r.wall_s.begin(), r.wall_s.end(), 0.0)) + " s of runs";
   out += "\n";
   return out;

@@ -84,7 +84,7 @@ TEST(Reports, MarkdownAndTextNameTheMovedValuesAndTheNoiseVerdict) {
   EXPECT_NE(md.find("| `control.success_pct` | 9.3 | 4 | -5.3 (-57 %) | **changed** |"), std::string::npos) << md;
   EXPECT_NE(md.find("inside noise (p = 0.62, n 90 -> 90)"), std::string::npos);
   const std::string text = text_report(r, false);
-  EXPECT_NE(text.find("plant: 1 values: 1 equal -> ok"), std::string::npos) << text;
+  EXPECT_NE(text.find("plant: 1 value: 1 equal -> ok"), std::string::npos) << text;  // singular
   EXPECT_EQ(text.find("analysis.gain"), std::string::npos);  // equal values only with --all
   EXPECT_NE(text_report(r, true).find("analysis.gain"), std::string::npos);
   EXPECT_NE(text.find("REGRESSED (3)"), std::string::npos);
