@@ -819,12 +819,11 @@ std::string closed_loop_summary(const scenario::Scenario& sc, const ControlAggre
   const auto count = static_cast<std::size_t>(sc.subjects.count), trials = static_cast<std::size_t>(sc.task.trials);
   std::string out = "Closed loop (" + sc.controller.strategy + ", " + sc.online.source + " decoders, arm " + sc.arm.kind + "): " +
                     count_of(count, "subject", "subjects") + " x " + count_of(trials, "trial", "trials") + ", " +
-                    count_of(a.movements, "movement", "movements") + " (" + std::to_string(a.with_motion) + " moved, " +
-                    std::to_string(a.failed) + " failed)\n";
+                    count_of(a.movements, "movement", "movements") + " (" + std::to_string(a.with_motion) + " in the means, " +
+                    std::to_string(a.failed) + " failed, " + std::to_string(a.movements - a.with_motion - a.failed) + " without motion)\n";
   out += "Table IX         mean    median   n                           paper\n";
-  const std::string moved = "of " + std::to_string(a.with_motion) + " that moved";
-  out += line("e_ss (%) ", a.ess, std::to_string(a.ess.n) + " " + moved, paper.ess_pct);
-  out += line("M_p (%)  ", a.overshoot, std::to_string(a.overshoot.n) + " " + moved, paper.overshoot_pct);
+  out += line("e_ss (%) ", a.ess, count_of(a.ess.n, "movement", "movements"), paper.ess_pct);
+  out += line("M_p (%)  ", a.overshoot, count_of(a.overshoot.n, "movement", "movements"), paper.overshoot_pct);
   out += line("t_s (s)  ", a.settling, std::to_string(a.settling.n) + " of " + std::to_string(a.ess.n) + " settled", paper.settling_s);
   SummaryStat sr;
   sr.mean = a.success;

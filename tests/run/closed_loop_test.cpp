@@ -240,6 +240,7 @@ TEST(ClosedLoop, TheSummarySaysNaWithItsCountWhenNoMovementSettled) {
   EXPECT_NE(ts_line.find("n/a       n/a   0 of 3 settled"), std::string::npos) << ts_line;
   EXPECT_EQ(ts_line.find("0.000"), std::string::npos) << ts_line;
   // The means state their n.
-  EXPECT_NE(s.find("3 of 3 that moved"), std::string::npos) << s;
+  EXPECT_NE(s.find("3 movements (3 in the means, 0 failed, 0 without motion)"), std::string::npos) << s;
+  EXPECT_NE(s.find("e_ss (%) "), std::string::npos) << s;
   EXPECT_NE(s.find("of 3 movements"), std::string::npos) << s;
 }
