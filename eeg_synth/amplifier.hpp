@@ -1,7 +1,7 @@
 #pragma once
 // The simulated amplifier: a ring buffer of the most recent samples, in microvolts, that the
 // decoders read as windows (DESIGN.md, "EEG model": "Output: an amplifier ring buffer in
-// microvolts"; issue 3, "Amplifier").
+// microvolts").
 //
 // Block format (shared with the generator): an Eigen::MatrixXd, column-major, of shape
 // (channels x samples) in microvolts; column j is sample j with its channels contiguous. The

@@ -2,7 +2,7 @@
 // Second-order IIR section (transposed direct form II) with Butterworth low- and high-pass
 // designs by the bilinear transform with pre-warping (the standard analogue prototype
 // s^2 + sqrt(2) s + 1 mapped with K = tan(pi fc / fs)). Used to band-limit the chewing EMG
-// below fs/2 (issue 3); all coefficients follow from fs.
+// below fs/2; all coefficients follow from fs.
 #include <cmath>
 #include <numbers>
 #include <stdexcept>

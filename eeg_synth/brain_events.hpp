@@ -1,6 +1,6 @@
 #pragma once
 // Vocabulary of the simulated person's brain events: motor-imagery kinds, ERP kinds and the
-// records the generator hands back so that the caller can log what happened (issue 3).
+// records the generator hands back so that the caller can log what happened.
 #include <optional>
 #include <string_view>
 

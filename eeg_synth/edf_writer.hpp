@@ -1,6 +1,6 @@
 #pragma once
 // EDF+C (continuous) writer for simulated recordings (DESIGN.md, "Programs and files": optional
-// eeg.edf; issue 3, "EDF+ writer").
+// eeg.edf).
 //
 // Format references: B. Kemp et al., "A simple format for exchange of digitized polygraphic
 // recordings", EEG Clin. Neurophysiol. 82 (1992) 391-393 (EDF); B. Kemp, J. Olivan, "European

@@ -1,6 +1,6 @@
 #pragma once
 // EegGenerator: the simulated brain's scalp EEG, in microvolts, generated in blocks
-// (DESIGN.md, "EEG model"; issue 3).
+// (DESIGN.md, "EEG model").
 //
 // Every brain and physiological source - 1/f background dipoles, posterior alpha, mu and beta
 // at eight motor foci, SSVEP, P300, ErrP, blinks, chewing EMG - is a time course (one row of a

@@ -1,6 +1,6 @@
 #pragma once
 // Forward model: current dipoles in a homogeneous conducting sphere, seen by scalp electrodes
-// against a reference (DESIGN.md, "EEG model"; issue 3).
+// against a reference (DESIGN.md, "EEG model").
 //
 // Choice. Every brain and physiological source of bcisim reaches the channels through this one
 // model: the closed-form surface potential of a current dipole in a homogeneous sphere with an

@@ -1,3 +1,4 @@
+#include "engine/kernel/units.hpp"
 #include "eeg_synth/montage.hpp"
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 namespace bcisim::eeg {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = kernel::kDegToRad;
 
 Eigen::Vector3d from_angles(double theta_deg, double phi_deg) {
   const double t = theta_deg * kDeg;

@@ -1,6 +1,6 @@
 #pragma once
 // Montage: the 10-20 (and a few 10-10) electrodes with their positions on a unit sphere
-// (DESIGN.md, "EEG model"; issue 3).
+// (DESIGN.md, "EEG model").
 //
 // Coordinates: head-centred, x to the right ear, y to the nose, z up (to the vertex), unit
 // sphere (the head model scales by the head radius). An electrode is placed from the standard

@@ -1,3 +1,4 @@
+#include "engine/kernel/units.hpp"
 #include "eeg_synth/source_layout.hpp"
 
 #include <Eigen/Geometry>
@@ -7,7 +8,7 @@
 
 namespace bcisim::eeg {
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = kernel::kDegToRad;
 
 Eigen::Vector3d direction(double theta_deg, double phi_deg) {
   const double t = theta_deg * kDeg, p = phi_deg * kDeg;
@@ -55,7 +56,7 @@ std::vector<Dipole> motor_focus_dipoles(Hemisphere side, MotorFocus focus) {
 // The P3b is broadly distributed over the midline with a parietal maximum and about half of it
 // at Fz (Polich 2007): a parietal generator plus a central one sharing its time course.
 // Linked-ears gains relative to Pz: Fz 0.47, Cz 0.76, CPz 0.90, Pz 1, P3/P4 0.35, O1/O2 0.14.
-// (Until issue 4 the central dipole had 0.3 of the parietal moment and the parietal one sat at
+// (Before the realism review of the decoders the central dipole had 0.3 of the parietal moment and the parietal one sat at
 // 35 deg, which gave Fz 0.20 and Cz 0.54 of Pz - not the "about half at Fz" stated here.)
 std::vector<Dipole> p300_dipoles() {
   return {radial_dipole(40.0, 270.0, 0.55), radial_dipole(20.0, 90.0, 0.45)};

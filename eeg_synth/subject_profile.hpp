@@ -1,6 +1,6 @@
 #pragma once
 // Subject profiles and the population they are drawn from (DESIGN.md, "EEG model": "Subject
-// profiles drawn from a population with its own seed"; issue 3).
+// profiles drawn from a population with its own seed").
 //
 // Every per-subject parameter of the simulated brain is one row of the table below: name, unit,
 // population mean, population SD, and the plausible range [lo, hi] the draw is confined to. One
@@ -38,7 +38,7 @@
 // - SSVEP: a few microvolts at Oz, decreasing with frequency and harmonic number (Herrmann 2001;
 //   Regan 1989); onset about 100 ms, build-up over a few hundred ms. Paper 1 Table XIII: peak at
 //   7 Hz 7.8-10.9 dB above the neighbouring spectrum.
-//   Checked, not changed, in issue 4 against real LED data: on the protocol of paper 2 (Ha et al.
+//   Checked, not changed, against real LED data: on the protocol of paper 2 (Ha et al.
 //   2021, Table 1: five LEDs 7.4-13.7 Hz, O1/Oz/O2, training-free EMSI, 3 s 70.7 %, 4 s 83.3 %)
 //   the ten default subjects give 80.0 % (3 s) and 87.5 % (4 s) with standard CCA (Lin et al.
 //   2006; 5 harmonics), i.e. the simulated SSVEP is, if anything, slightly easier than real LED

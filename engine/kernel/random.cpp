@@ -1,5 +1,7 @@
 #include "engine/kernel/random.hpp"
 
+#include "engine/kernel/hash.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -30,11 +32,7 @@ std::uint64_t splitmix64(std::uint64_t& state) {
 std::uint64_t hash_stream_key(const StreamKey& key) {
   // FNV-1a over the path bytes, then each integer field mixed in with a SplitMix64 finaliser.
   // Distinct domains get distinct tags so that (subject 1, trial none) != (subject none, trial 1).
-  std::uint64_t path_hash = 0xCBF29CE484222325ULL;
-  for (unsigned char c : key.path) {
-    path_hash ^= c;
-    path_hash *= 0x100000001B3ULL;
-  }
+  const std::uint64_t path_hash = fnv1a64(key.path);
   std::uint64_t h = mix(0x62636973696D0001ULL /* "bcisim" v1 */, key.seed);
   h = mix(h, key.subject ^ 0x5375626A65637400ULL);
   h = mix(h, key.trial ^ 0x547269616C000000ULL);

@@ -20,8 +20,10 @@ class Time {
   static constexpr Time from_us(std::int64_t us) { return Time(us * 1'000); }
   static constexpr Time from_ms(std::int64_t ms) { return Time(ms * 1'000'000); }
   static constexpr Time from_s(std::int64_t s) { return Time(s * 1'000'000'000); }
-  // Converts a duration given in seconds (from a scenario file) to the nearest nanosecond.
-  // Used only at the boundary where configuration enters the run; never inside a run.
+  // Converts a duration in seconds to the nearest nanosecond: where configuration enters the
+  // run, and where a model hands a time back in seconds (the closed loop's latencies, reaction
+  // times, crossing instants). Each such time is rounded once from its own value; times are
+  // never accumulated in floating point (periodic events are offset + n * period).
   static Time from_seconds_rounded(double seconds);
   static constexpr Time max() { return Time(std::numeric_limits<std::int64_t>::max()); }
 

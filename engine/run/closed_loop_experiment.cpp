@@ -14,6 +14,7 @@
 #include "eeg_synth/montage.hpp"
 #include "eeg_synth/subject_profile.hpp"
 #include "engine/kernel/simulator.hpp"
+#include "engine/kernel/units.hpp"
 #include "engine/run/csv.hpp"
 #include "engine/run/closed_loop_arm.hpp"
 #include "engine/run/online_decoding.hpp"
@@ -38,8 +39,8 @@ using kernel::Phase;
 using kernel::Time;
 using nlohmann::ordered_json;
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+using kernel::kDegToRad;
+using kernel::kRadToDeg;
 // EEG recorded before the person starts: fills the first window and lets the causal 0.1 Hz
 // high-pass of the P300 chain settle (its transient lasts a few seconds).
 constexpr double kLeadInS = 5.0;

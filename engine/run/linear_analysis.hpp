@@ -5,7 +5,7 @@
 //
 // Note for readers comparing with the paper: the step metrics here are those of the LINEAR
 // model of eq. (17)-(19). Table IX/X report the measured closed loop of the P300-reversal scheme
-// (a switching controller driven by detections), which is issue 5's closed-loop experiment, not
+// (a switching controller driven by detections), which is the closed_loop experiment, not
 // this transfer function; the two are not expected to agree.
 #include <string>
 #include <vector>

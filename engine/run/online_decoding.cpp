@@ -1,5 +1,7 @@
 #include "engine/run/online_decoding.hpp"
 
+#include "engine/kernel/hash.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,15 +24,6 @@ namespace {
 // the scenario keys are the same.
 constexpr int kCacheFormat = 5;  // 4: MI models carry the eq. (1) screening; 5: and their sampling rate
 
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 // Everything that shapes a subject's calibrated model, as text: the scenario reduced to the
 // sections that feed the calibration (the resolved YAML of a default scenario carrying them).
 std::string cache_identity(const scenario::Scenario& sc, std::uint64_t index, const std::string& family) {
@@ -52,7 +45,7 @@ std::string cache_identity(const scenario::Scenario& sc, std::uint64_t index, co
 std::filesystem::path cache_file(const std::filesystem::path& dir, const scenario::Scenario& sc, std::uint64_t index,
                                  const std::string& family) {
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(cache_identity(sc, index, family))));
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(kernel::fnv1a64(cache_identity(sc, index, family))));
   return dir / (family + "_s" + std::to_string(index) + "_" + hash + ".json");
 }
 
@@ -215,7 +208,8 @@ OnlineDecoderBank::OnlineDecoderBank(const scenario::Scenario& sc, const std::ve
       if (auto t = real->erp_threshold.find(family); t != real->erp_threshold.end()) s.erp_threshold = t->second;
       s.preprocessor = std::make_unique<decoders::StreamPreprocessor>(s.decoder->preprocess(), recorded_channels_, fs);
       std::vector<std::string> names = s.decoder->preprocess().channels;
-      // The ring holds the window plus one hop's block of slack.
+      // The ring holds the window plus 10 s of slack: generous against any EEG block pushed between
+      // two reads, so that a block never overwrites samples of the window still to be read.
       s.ring = std::make_unique<eeg::Amplifier>(names, fs, window_samples_ + static_cast<std::int64_t>(std::llround(10.0 * fs)));
       s.window.resize(static_cast<Eigen::Index>(names.size()), window_samples_);
     } else {

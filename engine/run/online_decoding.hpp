@@ -1,5 +1,5 @@
 #pragma once
-// Online decoding in the closed loop (issue 5; Rakshit 2020 Section V.C: "each of the three brain
+// Online decoding in the closed loop (Rakshit 2020 Section V.C: "each of the three brain
 // signals are observed with a moving time window of 1 s").
 //
 // Per subject, each decoder family the strategy needs ("ssvep", "mi", "p300", "errp") is

@@ -62,9 +62,8 @@ ExperimentOutput run_plant_step(const scenario::Scenario& sc) {
       log.record(sim.now(), "stimulus", "voltage_step", {{"voltage_v", cfg.voltage}});
     });
   }
-  // Physics at t brings the motor from t - h to t with the voltage held since t - h, so that the
-  // perception/control/record phases at t see the state at t, and a voltage set in the control
-  // phase at t is held over [t, t + h] (DESIGN.md, "Continuous models").
+  // The step contract of engine/kernel/phase.hpp: physics at t integrates [t - h, t] with the
+  // voltage held since t - h; the voltage step set in the control phase is held from then on.
   sim.schedule_every(h, h, Phase::physics, [&] {
     const plant::StepResult r = motor.advance_to(sim.now().seconds(), held_voltage_v);
     if (!r) {

@@ -1,5 +1,5 @@
 #pragma once
-// The closed loop of Rakshit 2020 (Sections II, IV, VII; issue 5): the arm, the tasks, the
+// The closed loop of Rakshit 2020 (Sections II, IV, VII): the arm, the tasks, the
 // simulated person, the controller and the online decoding. Each struct is one scenario section.
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 # bcisim_arm: rigid-body arms on ODE built from URDF (urdfdom), meshes through assimp, coupled to
-# the CVODE DC motors of models/plant through a gear (issue 5). See arm_plant.hpp for the public
+# the CVODE DC motors of models/plant through a gear. See arm_plant.hpp for the public
 # interface and geared_ode_arm.hpp for the coupling scheme.
 #
 # urdfdom ships a CMake package config in /usr/lib/x86_64-linux-gnu/urdfdom/cmake (Debian's
@@ -24,6 +24,7 @@ bcisim_library(bcisim_arm
 target_link_libraries(bcisim_arm
   PUBLIC
     bcisim_plant
+    bcisim_kernel
     Eigen3::Eigen
     PkgConfig::ODE
   PRIVATE

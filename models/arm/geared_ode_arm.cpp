@@ -1,5 +1,7 @@
 #include "models/arm/geared_ode_arm.hpp"
 
+#include "engine/kernel/text_format.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -19,11 +21,7 @@ constexpr double kMaxDriveTorqueNm = 1e4;
 // multiplied by about this ratio each step (geared_ode_arm.hpp, point 3).
 constexpr double kMaxCouplingRatio = 0.5;
 
-std::string number(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string number(double v) { return kernel::format_double("%.9g", v); }
 
 }  // namespace
 

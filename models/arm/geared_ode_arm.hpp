@@ -25,9 +25,8 @@
 //     inputs are continuous and CVODE keeps its BDF history. With a zero-order hold every 1 ms
 //     step was an input jump and a solver restart (about 86 % of the cost); the ramp lags the
 //     measured torque by half a step more, well inside the margin of 3. A change of the caller's
-//     voltage is a real jump: zero-order, restart. Measured: physics alone 53x -> 145x real time
-//     (tests/bench/bench_closed_loop BM_PhysicsOnly), step halving and energy figures below
-//     unchanged to two digits.
+//     voltage is a real jump: zero-order, restart. (Speed: tests/bench/bench_closed_loop,
+//     BM_PhysicsOnly.)
 // Measured (tests/arm, geared_ode_arm_test.cpp): halving h changes the link trajectories of
 // 2 s moves at 2 V by at most 0.014 % of the move (DESIGN.md allows 0.1 %), and the energy books
 // close to 0.01-0.02 % of the electrical input (allowed: 1 %).

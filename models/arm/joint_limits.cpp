@@ -1,16 +1,14 @@
 #include "models/arm/joint_limits.hpp"
 
+#include "engine/kernel/text_format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace bcisim::arm {
 
-std::string format_seconds(double t_s) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g s", t_s);
-  return buf;
-}
+std::string format_seconds(double t_s) { return kernel::format_double("%.9g s", t_s); }
 
 long internal_step_count(double t_s, double t_end_s, double h_s) {
   const double n = std::ceil((t_end_s - t_s) / h_s * (1.0 - 1e-9));
@@ -57,9 +55,7 @@ std::optional<std::string> position_limit_crossing(const std::string& joint, dou
     const double s = std::clamp((limit - q_a_rad) / (q_b_rad - q_a_rad), 0.0, 1.0);
     t_cross = t_a_s + s * (t_b_s - t_a_s);
   }
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.9g rad", limit);
-  return "joint " + joint + " reached its " + (above ? "upper" : "lower") + " limit " + buf +
+  return "joint " + joint + " reached its " + (above ? "upper" : "lower") + " limit " + kernel::format_double("%.9g rad", limit) +
          " at t = " + format_seconds(t_cross);
 }
 

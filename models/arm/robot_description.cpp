@@ -1,5 +1,7 @@
 #include "models/arm/robot_description.hpp"
 
+#include "engine/kernel/text_format.hpp"
+
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -29,11 +31,7 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   return t;
 }
 
-std::string format_number(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string format_number(double v) { return kernel::format_double("%.9g", v); }
 
 // URDF mesh filenames: absolute, relative to the URDF's folder, or file:// URIs. package:// needs
 // a ROS package path, which a bcisim run does not have: refused with a hint.

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "models/control/student_t.hpp"
+#include "models/ml/student_t.hpp"
 
 namespace bcisim::control {
 
@@ -23,7 +23,7 @@ std::optional<Summary> summarize(std::span<const double> values) {
   double ss = 0.0;
   for (const double v : values) ss += (v - s.mean) * (v - s.mean);
   s.sd = std::sqrt(ss / double(n - 1));
-  s.ci95_half_width = student_t_quantile(0.975, int(n - 1)) * s.sd / std::sqrt(double(n));
+  s.ci95_half_width = ml::student_t_quantile(0.975, int(n - 1)) * s.sd / std::sqrt(double(n));
   return s;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The decoder interface (issue 4; DESIGN.md, "Decoders").
+// The decoder interface (DESIGN.md, "Decoders").
 //
 // A decoder is split in two halves that meet at the preprocessed signal:
 //  * its PreprocessSpec (CAR over every recorded channel, then a 6th-order elliptic band-pass,

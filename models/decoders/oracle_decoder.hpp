@@ -1,7 +1,7 @@
 #pragma once
 // Oracle twins of the decoders (DESIGN.md, "Decoders"): a decoder that knows the truth and
 // errs as configured, so that a controller can be studied apart from decoding. It does not look
-// at the EEG: the caller (the closed loop, issue 5) passes the person's true state of the window.
+// at the EEG: the caller (the closed loop) passes the person's true state of the window.
 //
 //   true state present (label != 0): the right label with probability `accuracy`; otherwise a
 //     miss (label 0) with probability `miss_share`, else a uniformly chosen wrong class;

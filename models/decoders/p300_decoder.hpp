@@ -48,7 +48,7 @@ struct P300DecoderOptions {
   // means of the band-passed signal itself over the same 10-sample (50 ms) blocks, which also
   // gives 40 x 3 = 120 features for 2 s; it is the classical decimated-ERP P300 feature, kept as
   // a documented alternative because AAR coefficients are insensitive to the P300's amplitude
-  // (see the report / issue 4 note) and the closed loop needs a detector that works.
+  // (README.md, "Decoders") and the closed loop needs a detector that works.
   enum class FeatureKind { kAar, kWaveformBlocks };
   FeatureKind feature_kind = FeatureKind::kAar;
   // PSO feature selection (Sec. III.B.3 / III.D.3). pso_features = k of the fixed-count guard;

@@ -1,6 +1,7 @@
 # bcisim_ml: classifiers (liblinear/libsvm SVMs, LDA, QDA, naive Bayes, kNN, MLP) behind one
 # interface with JSON save/load, PSO feature selection (paper 1, eq. 5-8), classifier metrics and
-# the statistical tests of paper 1 (Friedman eq. 21-22, one-sample t-test), data splits.
+# the statistics (Friedman eq. 21-22, one-sample and Welch t-tests, the Student t quantile of the
+# control aggregates' confidence intervals), data splits.
 bcisim_library(bcisim_ml
   classifier.cpp
   json_matrix.cpp
@@ -16,6 +17,7 @@ bcisim_library(bcisim_ml
   pso_feature_selection.cpp
   classification_metrics.cpp
   special_functions.cpp
+  student_t.cpp
   friedman_test.cpp
   t_test.cpp
   data_split.cpp)

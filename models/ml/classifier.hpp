@@ -1,5 +1,5 @@
 #pragma once
-// The common classifier interface of bcisim_ml (issue 4, "models/ml").
+// The common classifier interface of bcisim_ml.
 //
 // Conventions follow scikit-learn so that the oracle (tests/oracle/test_ml_oracle.py) can compare
 // predictions and scores one to one:

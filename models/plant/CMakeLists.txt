@@ -1,7 +1,7 @@
 # bcisim_plant: the DC motor of eq. (18) integrated by CVODE, and the linear analysis of
 # Section IV (transfer functions G1/G2, Routh-Hurwitz, root locus, stability margin, step metrics).
-# Depends on Eigen and SUNDIALS only (no kernel dependency: time arrives as seconds computed by
-# the caller from integer nanoseconds).
+# Depends on Eigen, SUNDIALS and the kernel's number formatter (failure reasons); time arrives as
+# seconds computed by the caller from integer nanoseconds.
 bcisim_library(bcisim_plant
   dc_motor_params.cpp
   dc_motor.cpp
@@ -13,6 +13,7 @@ bcisim_library(bcisim_plant
   root_locus_csv.cpp
   step_response.cpp)
 target_link_libraries(bcisim_plant PUBLIC
+  bcisim_kernel  # text_format.hpp only (failure reasons)
   Eigen3::Eigen
   SUNDIALS::cvode
   SUNDIALS::nvecserial

@@ -1,5 +1,7 @@
 #include "models/plant/dc_motor.hpp"
 
+#include "engine/kernel/text_format.hpp"
+
 #include <cvode/cvode_ls.h>
 
 #include <cmath>
@@ -33,11 +35,7 @@ std::string cvode_flag_name(int flag) {
   return name;
 }
 
-std::string format_time(double t_s) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g s", t_s);
-  return buf;
-}
+std::string format_time(double t_s) { return kernel::format_double("%.9g s", t_s); }
 
 std::optional<std::string> validate_options(const SolverOptions& o) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };

@@ -1,4 +1,4 @@
-# bcisim_subject: the simulated person: cue protocols it follows, and (issue 5) intention,
+# bcisim_subject: the simulated person: cue protocols it follows, and, in the closed loop, intention,
 # attention and perception of the device, turned into source activations of eeg_synth.
 bcisim_library(bcisim_subject
   calibration_protocol.cpp

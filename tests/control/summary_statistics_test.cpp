@@ -4,11 +4,14 @@
 #include <cmath>
 #include <numbers>
 
-#include "models/control/student_t.hpp"
+#include "models/ml/student_t.hpp"
 #include "models/control/summary_statistics.hpp"
 
 namespace bcisim::control {
 namespace {
+
+using ml::student_t_cdf_integer_dof;
+using ml::student_t_quantile;
 
 TEST(StudentT, QuantilesOfTheTables) {
   EXPECT_NEAR(student_t_quantile(0.975, 1), 12.706, 1e-3);
@@ -28,17 +31,17 @@ TEST(StudentT, QuantilesOfTheTables) {
 
 TEST(StudentT, CdfClosedFormsSymmetryAndInverse) {
   // 1 dof: Cauchy; 2 dof: 1/2 + t / (2 sqrt(2 + t^2)).
-  EXPECT_NEAR(student_t_cdf(1.3, 1), 0.5 + std::atan(1.3) / std::numbers::pi, 1e-15);
-  EXPECT_NEAR(student_t_cdf(1.3, 2), 0.5 + 1.3 / (2.0 * std::sqrt(2.0 + 1.69)), 1e-15);
-  EXPECT_NEAR(student_t_cdf(1.3, 9), 0.88704681366347527107, 1e-14);  // mpmath
-  EXPECT_NEAR(student_t_cdf(1.3, 100), 0.90170526828881687953, 1e-14);
-  EXPECT_NEAR(student_t_cdf(-1.3, 9), 1.0 - 0.88704681366347527107, 1e-14);
-  EXPECT_EQ(student_t_cdf(0.0, 5), 0.5);
+  EXPECT_NEAR(student_t_cdf_integer_dof(1.3, 1), 0.5 + std::atan(1.3) / std::numbers::pi, 1e-15);
+  EXPECT_NEAR(student_t_cdf_integer_dof(1.3, 2), 0.5 + 1.3 / (2.0 * std::sqrt(2.0 + 1.69)), 1e-15);
+  EXPECT_NEAR(student_t_cdf_integer_dof(1.3, 9), 0.88704681366347527107, 1e-14);  // mpmath
+  EXPECT_NEAR(student_t_cdf_integer_dof(1.3, 100), 0.90170526828881687953, 1e-14);
+  EXPECT_NEAR(student_t_cdf_integer_dof(-1.3, 9), 1.0 - 0.88704681366347527107, 1e-14);
+  EXPECT_EQ(student_t_cdf_integer_dof(0.0, 5), 0.5);
   EXPECT_EQ(student_t_quantile(0.5, 5), 0.0);
   EXPECT_DOUBLE_EQ(student_t_quantile(0.025, 9), -student_t_quantile(0.975, 9));
   for (const int dof : {1, 2, 5, 30})
     for (const double p : {0.01, 0.3, 0.8, 0.999})
-      EXPECT_NEAR(student_t_cdf(student_t_quantile(p, dof), dof), p, 1e-13) << dof << " " << p;
+      EXPECT_NEAR(student_t_cdf_integer_dof(student_t_quantile(p, dof), dof), p, 1e-13) << dof << " " << p;
   EXPECT_THROW(student_t_quantile(0.975, 0), std::invalid_argument);
   EXPECT_THROW(student_t_quantile(1.0, 3), std::invalid_argument);
   EXPECT_THROW(student_t_quantile(0.0, 3), std::invalid_argument);

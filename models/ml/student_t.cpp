@@ -1,10 +1,10 @@
-#include "models/control/student_t.hpp"
+#include "models/ml/student_t.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-namespace bcisim::control {
+namespace bcisim::ml {
 namespace {
 
 // A(t|nu) = P(|T| <= t) as a function of theta = atan(|t| / sqrt(nu)) in [0, pi/2].
@@ -36,9 +36,9 @@ void check_dof(int dof) {
 
 }  // namespace
 
-double student_t_cdf(double t, int dof) {
+double student_t_cdf_integer_dof(double t, int dof) {
   check_dof(dof);
-  if (std::isnan(t)) throw std::invalid_argument("student_t_cdf: t is NaN");
+  if (std::isnan(t)) throw std::invalid_argument("student_t_cdf_integer_dof: t is NaN");
   const double theta = std::atan(std::fabs(t) / std::sqrt(double(dof)));  // atan(inf) = pi/2
   const double a = two_sided_mass(theta, dof);
   return t >= 0.0 ? 0.5 + 0.5 * a : 0.5 - 0.5 * a;
@@ -63,4 +63,4 @@ double student_t_quantile(double p, int dof) {
   return p > 0.5 ? t : -t;
 }
 
-}  // namespace bcisim::control
+}  // namespace bcisim::ml
