@@ -1,6 +1,6 @@
 # bcisim: deterministic discrete-event testbed for hybrid BCIs driving robot arms.
 # One library target per folder (see ../shared/DESIGN.md, "Layout"); arrows point down only:
-# cli -> run -> {scenario, models/*, eeg_synth} -> kernel.
+# cli -> run/{rakshit2020, regression} -> run/decoding -> run -> {scenario, models/*, eeg_synth} -> kernel.
 cmake_minimum_required(VERSION 3.25)
 project(bcisim VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -70,6 +70,8 @@ add_subdirectory(models/decoders)
 add_subdirectory(models/arm)
 add_subdirectory(models/control)
 add_subdirectory(engine/run)
+add_subdirectory(engine/run/decoding)
+add_subdirectory(engine/run/rakshit2020)
 add_subdirectory(engine/run/regression)
 add_subdirectory(engine/cli)
 

@@ -8,9 +8,10 @@
 #include <string>
 
 #include "eeg_synth/subject_profile.hpp"
+#include "engine/cli/experiments.hpp"
 #include "engine/cli/interrupts.hpp"
 #include "engine/cli/terminal_progress.hpp"
-#include "engine/run/linear_analysis.hpp"
+#include "engine/run/rakshit2020/linear_analysis.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/document_loader.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -117,7 +118,7 @@ int run_command(const RunArgs& args) {
       std::filesystem::remove_all(staging, ec);  // in case the run made a folder meanwhile
       std::_Exit(InterruptWatcher::exit_code(signo));
     });
-    const run::ExperimentOutput output = run::run_to_directory(sc, out_dir, terminal_progress());
+    const run::ExperimentOutput output = run::run_to_directory(all_experiments(), sc, out_dir, terminal_progress());
     std::cout << output.summary << "results in " << out_dir.string() << "\n";
   } catch (const scenario::ScenarioError& e) {
     // Bad input found only when the experiment builds its parts (a URDF that does not load).

@@ -1,25 +1,20 @@
-# bcisim_run: assembles experiments from a scenario, computes metrics, writes the output directory.
+# bcisim_run: the driver (the experiment registry and execute(), the output directory, sweeps)
+# and what every system's experiments share: scenario sections -> model options, CSV, SHA-256,
+# the version, the metric catalogue. It knows no experiment: the systems below register theirs.
+#   engine/run/decoding     bcisim_run_decoding: calibration sessions, online decoding, the decoder
+#                           catalogue and the calibration cache, offline evaluation
+#   engine/run/rakshit2020  bcisim_rakshit2020: paper 1's experiments
+#   engine/run/regression   bcisim_regression: bcisim regress
 bcisim_library(bcisim_run
   output_directory.cpp
   file_digest.cpp
   build_info.cpp
   csv.cpp
   metric_catalog.cpp
-  sampled_metrics.cpp
-  linear_analysis.cpp
   scenario_mapping.cpp
-  plant_step_experiment.cpp
-  calibration_session.cpp
-  decoder_evaluation.cpp
-  decoder_catalog.cpp
-  decoders_experiment.cpp
-  synth_experiment.cpp
-  online_decoding.cpp
-  closed_loop_arm.cpp
-  closed_loop_experiment.cpp
   run_scenario.cpp
   sweep.cpp)
-target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_decoders bcisim_control bcisim_arm bcisim_kernel nlohmann_json::nlohmann_json OpenSSL::Crypto)
+target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_kernel nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 # The version and git revision (engine/run/build_info.hpp), regenerated at every build.
 set(BCISIM_BUILD_INFO_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,30 +1,33 @@
 #include "engine/run/run_scenario.hpp"
 
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/run/build_info.hpp"
 #include "engine/run/output_directory.hpp"
-#include "engine/run/closed_loop_experiment.hpp"
-#include "engine/run/decoders_experiment.hpp"
-#include "engine/run/plant_step_experiment.hpp"
-#include "engine/run/synth_experiment.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace bcisim::run {
 
-ExperimentOutput execute(const scenario::Scenario& sc, OutputDirectory* files, const Progress& progress) {
-  switch (sc.experiment) {
-    case scenario::Experiment::kPlantStep: return run_plant_step(sc);
-    case scenario::Experiment::kSynth: return run_synth(sc, files, progress);
-    case scenario::Experiment::kDecoders: return run_decoders_evaluation(sc, progress);
-    case scenario::Experiment::kClosedLoop: return run_closed_loop(sc, progress);
-  }
-  throw std::logic_error("unhandled experiment");
+void ExperimentRegistry::add(scenario::Experiment experiment, ExperimentFunction run) {
+  if (!experiments_.emplace(experiment, std::move(run)).second) throw std::logic_error("experiment registered twice");
 }
 
-ExperimentOutput run_to_directory(const scenario::Scenario& sc, const std::filesystem::path& out_dir, const Progress& progress) {
+const ExperimentFunction* ExperimentRegistry::find(scenario::Experiment experiment) const {
+  const auto it = experiments_.find(experiment);
+  return it == experiments_.end() ? nullptr : &it->second;
+}
+
+ExperimentOutput execute(const ExperimentRegistry& registry, const scenario::Scenario& sc, OutputDirectory* files, const Progress& progress) {
+  const ExperimentFunction* run = registry.find(sc.experiment);
+  if (run == nullptr) throw std::logic_error("no system registered this scenario's experiment");
+  return (*run)(sc, files, progress);
+}
+
+ExperimentOutput run_to_directory(const ExperimentRegistry& registry, const scenario::Scenario& sc, const std::filesystem::path& out_dir,
+                                  const Progress& progress) {
   OutputDirectory dir(out_dir);
-  ExperimentOutput output = execute(sc, &dir, progress);
+  ExperimentOutput output = execute(registry, sc, &dir, progress);
   write_output_directory(sc, output, dir);
   return output;
 }

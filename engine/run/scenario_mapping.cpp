@@ -21,18 +21,6 @@ plant::SolverOptions to_solver_options(const scenario::SolverConfig& c) {
   return o;
 }
 
-LinearAnalysisInput to_linear_analysis_input(const scenario::Scenario& s) {
-  LinearAnalysisInput in;
-  in.motor = to_motor_params(s.plant.motor);
-  in.lambda_per_s = s.analysis.lambda;
-  in.delta_t_s = s.analysis.delta_t;
-  in.coefficients = s.analysis.coefficients;
-  in.gain = s.analysis.gain;
-  in.step_duration_s = s.analysis.step_duration;
-  in.step_dt_s = s.analysis.step_dt;
-  return in;
-}
-
 eeg::GeneratorOptions to_generator_options(const scenario::EegConfig& c) {
   eeg::GeneratorOptions o;
   o.line_frequency_hz = static_cast<double>(c.line_frequency);

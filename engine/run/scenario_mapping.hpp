@@ -2,7 +2,6 @@
 // Scenario sections -> model parameters. The scenario library describes the file; the models
 // know nothing of files (DESIGN.md: arrows point down only), so run/ translates between them.
 #include "eeg_synth/eeg_generator.hpp"
-#include "engine/run/linear_analysis.hpp"
 #include "engine/scenario/scenario_config.hpp"
 #include "models/plant/dc_motor_params.hpp"
 #include "models/plant/solver_options.hpp"
@@ -12,7 +11,6 @@ namespace bcisim::run {
 
 plant::DcMotorParams to_motor_params(const scenario::MotorConfig& c);
 plant::SolverOptions to_solver_options(const scenario::SolverConfig& c);
-LinearAnalysisInput to_linear_analysis_input(const scenario::Scenario& s);
 eeg::GeneratorOptions to_generator_options(const scenario::EegConfig& c);
 subject::CalibrationOptions to_calibration_options(const scenario::CalibrationConfig& c);
 // eeg_synth's default population with subjects.population_scale applied.

@@ -19,9 +19,9 @@
 #include "eeg_synth/eeg_generator.hpp"
 #include "eeg_synth/montage.hpp"
 #include "eeg_synth/subject_profile.hpp"
-#include "engine/run/closed_loop_arm.hpp"
-#include "engine/run/closed_loop_experiment.hpp"
-#include "engine/run/online_decoding.hpp"
+#include "engine/run/rakshit2020/closed_loop_arm.hpp"
+#include "engine/run/rakshit2020/closed_loop_experiment.hpp"
+#include "engine/run/decoding/online_decoding.hpp"
 #include "engine/run/scenario_mapping.hpp"
 #include "engine/scenario/scenario.hpp"
 

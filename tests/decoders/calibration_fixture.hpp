@@ -1,11 +1,11 @@
 #pragma once
 // Test fixture for decoder tests: a simulated calibration session (Rakshit 2020 Section V.B,
 // scenarios/rakshit2020_calibration.yaml) of one subject, preprocessed with a decoder's spec and
-// cut into that family's labelled epochs (engine/run/calibration_session.hpp documents the rules).
+// cut into that family's labelled epochs (engine/run/decoding/calibration_session.hpp documents the rules).
 #include <string>
 #include <vector>
 
-#include "engine/run/calibration_session.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
 #include "engine/scenario/scenario.hpp"
 #include "models/decoders/preprocessor.hpp"
 

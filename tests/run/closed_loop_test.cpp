@@ -10,8 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/run/closed_loop_experiment.hpp"
-#include "engine/run/online_decoding.hpp"
+#include "engine/run/rakshit2020/experiments.hpp"
+#include "engine/run/rakshit2020/closed_loop_experiment.hpp"
+#include "engine/run/decoding/online_decoding.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
 
@@ -69,7 +70,7 @@ TEST(ClosedLoop, ShippedScenariosLoad) {
 }
 
 TEST(ClosedLoop, PerfectDecodersMoveEveryLinkAndReportEveryMetric) {
-  const auto out = run::execute(load("rakshit2020_proposed.yaml", perfect({"arm.kind=none"})));
+  const auto out = run::execute(run::rakshit2020_experiments(), load("rakshit2020_proposed.yaml", perfect({"arm.kind=none"})));
   const auto& c = out.metrics["control"];
   for (const char* key : {"ess_pct", "overshoot_pct", "settling_s"}) {
     ASSERT_TRUE(c[key].is_object()) << key;
@@ -103,8 +104,8 @@ TEST(ClosedLoop, PerfectDecodersMoveEveryLinkAndReportEveryMetric) {
 
 TEST(ClosedLoop, SameScenarioAndSeedGiveIdenticalBytes) {
   const auto sc = load("rakshit2020_proposed.yaml", perfect({"arm.kind=none", "subjects.count=1", "trace.enabled=true"}));
-  const auto a = run::execute(sc);
-  const auto b = run::execute(sc);
+  const auto a = run::execute(run::rakshit2020_experiments(), sc);
+  const auto b = run::execute(run::rakshit2020_experiments(), sc);
   EXPECT_EQ(a.metrics.dump(), b.metrics.dump());
   EXPECT_EQ(a.trials_csv, b.trials_csv);
   EXPECT_EQ(events_text(a), events_text(b));
@@ -113,15 +114,15 @@ TEST(ClosedLoop, SameScenarioAndSeedGiveIdenticalBytes) {
   // Another seed is another experiment.
   auto other = sc;
   other.seed += 1;
-  EXPECT_NE(run::execute(other).trials_csv, a.trials_csv);
+  EXPECT_NE(run::execute(run::rakshit2020_experiments(), other).trials_csv, a.trials_csv);
 }
 
 TEST(ClosedLoop, ThePaperOrderingOfSteadyStateErrorWithPerfectDecoders) {
   // Structural property of the three schemes, not a tuned figure: with perfect decoders the
   // P300-reversal loop ends closer to the target than open-loop MI, whose stop comes only after
   // the MI decoder has seen the person rest.
-  const auto proposed = run::execute(load("rakshit2020_proposed.yaml", perfect({"arm.kind=none"})));
-  const auto mi_only = run::execute(load("rakshit2020_mi_only.yaml", perfect({"arm.kind=none"})));
+  const auto proposed = run::execute(run::rakshit2020_experiments(), load("rakshit2020_proposed.yaml", perfect({"arm.kind=none"})));
+  const auto mi_only = run::execute(run::rakshit2020_experiments(), load("rakshit2020_mi_only.yaml", perfect({"arm.kind=none"})));
   EXPECT_LT(control_mean(proposed, "ess_pct"), control_mean(mi_only, "ess_pct"));
 }
 
@@ -157,7 +158,7 @@ TEST(ClosedLoop, RealDecodersRunTheLoop) {
   ::setenv("BCISIM_CACHE_DIR", cache.c_str(), 1);
   const auto sc = load("rakshit2020_proposed.yaml", {"subjects.count=1", "task.trials=1", "arm.kind=none", "calibration.repetitions=14",
                                                      "decoders.pso.iterations=10"});
-  const auto out = run::execute(sc);
+  const auto out = run::execute(run::rakshit2020_experiments(), sc);
   ::unsetenv("BCISIM_CACHE_DIR");
   EXPECT_GE(out.metrics["control"]["movements"].get<int>(), 1);
   EXPECT_EQ(out.metrics["decoders"], "real");
@@ -166,7 +167,7 @@ TEST(ClosedLoop, RealDecodersRunTheLoop) {
 
 TEST(ClosedLoop, AJointLimitIsAFailedMovementWithItsReasonAndTheRunGoesOn) {
   // Link 3 starts 1.8 deg below its upper limit (2.65 rad = 151.8 deg): a move up hits it.
-  const auto out = run::execute(load("rakshit2020_proposed.yaml", perfect({"arm.home=[0, -20, 150, 0, 0, 0]", "task.links=[\"3\"]",
+  const auto out = run::execute(run::rakshit2020_experiments(), load("rakshit2020_proposed.yaml", perfect({"arm.home=[0, -20, 150, 0, 0, 0]", "task.links=[\"3\"]",
                                                                          "subjects.count=1", "task.trials=6"})));
   EXPECT_GE(out.metrics["control"]["failed"].get<int>(), 1);
   EXPECT_NE(out.trials_csv.find("failed: joint j2n6s300_joint_3 reached its upper limit"), std::string::npos);
@@ -192,7 +193,7 @@ TEST(ClosedLoop, DecoderSourcesAreSelectablePerDecoder) {
   ::setenv("BCISIM_CACHE_DIR", cache.c_str(), 1);
   const auto sc = load("rakshit2020_proposed.yaml", {"subjects.count=1", "task.trials=1", "arm.kind=none", "calibration.repetitions=7",
                                                      "decoders.pso.iterations=5", "online.p300_source=oracle"});
-  const auto out = run::execute(sc);
+  const auto out = run::execute(run::rakshit2020_experiments(), sc);
   ::unsetenv("BCISIM_CACHE_DIR");
   EXPECT_EQ(out.metrics["decoder_sources"]["ssvep"], "real");
   EXPECT_EQ(out.metrics["decoder_sources"]["p300"], "oracle");
@@ -214,7 +215,7 @@ TEST(ClosedLoop, ReferenceDecodersRunTheLoop) {
   ::setenv("BCISIM_CACHE_DIR", cache.c_str(), 1);
   const auto sc = load("rakshit2020_proposed.yaml",
                        {"subjects.count=1", "task.trials=1", "arm.kind=none", "calibration.repetitions=7", "online.source=reference"});
-  const auto out = run::execute(sc);
+  const auto out = run::execute(run::rakshit2020_experiments(), sc);
   ::unsetenv("BCISIM_CACHE_DIR");
   for (const char* f : {"ssvep", "mi", "p300"}) EXPECT_EQ(out.metrics["decoder_sources"][f], "reference") << f;
   std::set<std::string> names;
@@ -230,7 +231,7 @@ TEST(ClosedLoop, ReferenceDecodersRunTheLoop) {
 TEST(ClosedLoop, TheSummarySaysNaWithItsCountWhenNoMovementSettled) {
   // MI only with its oracle never settles within 2 % (it stops only after the decoder has seen
   // the person rest): t_s is a statistic over no movement and must not print as 0.000.
-  const auto out = run::execute(load("rakshit2020_mi_only_oracle.yaml", {"subjects.count=1", "task.trials=1", "arm.kind=none"}));
+  const auto out = run::execute(run::rakshit2020_experiments(), load("rakshit2020_mi_only_oracle.yaml", {"subjects.count=1", "task.trials=1", "arm.kind=none"}));
   ASSERT_TRUE(out.metrics["control"]["settling_s"].is_null());
   const std::string& s = out.summary;
   EXPECT_NE(s.find("1 subject x 1 trial, 3 movements"), std::string::npos) << s;

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "engine/run/decoder_evaluation.hpp"
+#include "engine/run/decoding/decoder_evaluation.hpp"
 
 using namespace bcisim;
 

@@ -3,6 +3,7 @@
 // (scenarios/rakshit2020_decoders.yaml), not asserted here.
 #include <gtest/gtest.h>
 
+#include "engine/run/rakshit2020/experiments.hpp"
 #include "engine/run/csv.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -20,7 +21,7 @@ scenario::Scenario small(const std::vector<std::string>& extra) {
 }  // namespace
 
 TEST(DecodersExperiment, ReportsEveryMetricPerDecoderAndSubject) {
-  const run::ExperimentOutput out = run::execute(small({}));
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), small({}));
   for (const char* key : {"ssvep", "mi", "p300"}) {
     ASSERT_TRUE(out.metrics.contains(key)) << key;
     const auto& f = out.metrics[key];
@@ -37,14 +38,14 @@ TEST(DecodersExperiment, ReportsEveryMetricPerDecoderAndSubject) {
 }
 
 TEST(DecodersExperiment, SameSeedSameMetrics) {
-  const auto a = run::execute(small({"evaluation.decoders=[p300]"}));
-  const auto b = run::execute(small({"evaluation.decoders=[p300]"}));
+  const auto a = run::execute(run::rakshit2020_experiments(), small({"evaluation.decoders=[p300]"}));
+  const auto b = run::execute(run::rakshit2020_experiments(), small({"evaluation.decoders=[p300]"}));
   EXPECT_EQ(a.metrics.dump(), b.metrics.dump());
   EXPECT_EQ(a.trials_csv, b.trials_csv);
 }
 
 TEST(DecodersExperiment, ClassifierComparisonGivesRanksAndFriedman) {
-  const auto out = run::execute(small({"evaluation.decoders=[p300]", "evaluation.compare_classifiers=true"}));
+  const auto out = run::execute(run::rakshit2020_experiments(), small({"evaluation.decoders=[p300]", "evaluation.compare_classifiers=true"}));
   const auto& t = out.metrics["p300"]["classifier_comparison"];
   EXPECT_EQ(t["classifiers"].size(), 5u);
   double rank_total = 0;
@@ -57,7 +58,7 @@ TEST(DecodersExperiment, ClassifierComparisonGivesRanksAndFriedman) {
 TEST(DecodersExperiment, ReferenceMethodsAreEvaluatedOnTheSameEpochs) {
   // One field-standard method per family, in metrics.json (mean and per subject), trials.csv and
   // the printed table, beside the paper pipeline's CA.
-  const auto out = run::execute(small({"evaluation.compare_reference=true"}));
+  const auto out = run::execute(run::rakshit2020_experiments(), small({"evaluation.compare_reference=true"}));
   const std::pair<const char*, const char*> expected[] = {
       {"ssvep", "CCA (3 harmonics) + LDA"}, {"mi", "CSP + LDA, whole window"}, {"p300", "ERP waveform + shrinkage LDA"}};
   for (const auto& [key, method] : expected) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "engine/run/rakshit2020/experiments.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
 
@@ -15,7 +16,7 @@ scenario::Scenario shipped(const std::vector<std::string>& sets = {}) {
 }  // namespace
 
 TEST(PlantStepExperiment, MeasuresTheTableIMotorAndTheSectionIVMargin) {
-  const run::ExperimentOutput out = run::execute(shipped());
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), shipped());
   const auto& m = out.metrics;
   // Steady-state speed per volt, K_T / (K_T K_E + R_a B_m) = 16.13 rad/s/V (REFERENCE.md).
   EXPECT_NEAR(m["motor"]["steady_state_speed_rad_s_per_v"].get<double>(), 16.13, 0.01);
@@ -35,19 +36,19 @@ TEST(PlantStepExperiment, MeasuresTheTableIMotorAndTheSectionIVMargin) {
 }
 
 TEST(PlantStepExperiment, RoundedEq20CoefficientsGiveTheirOwnMargin) {
-  const run::ExperimentOutput out = run::execute(shipped({"analysis.coefficients=rounded_eq20"}));
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), shipped({"analysis.coefficients=rounded_eq20"}));
   EXPECT_NEAR(out.metrics["analysis"]["stability_margin_gain"].get<double>(), 4.16, 0.01);
 }
 
 TEST(PlantStepExperiment, GainAboveTheMarginIsReportedUnstableNotNaN) {
-  const run::ExperimentOutput out = run::execute(shipped({"analysis.gain=5"}));
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), shipped({"analysis.gain=5"}));
   EXPECT_FALSE(out.metrics["analysis"]["linear_step"]["stable"].get<bool>());
   EXPECT_EQ(out.metrics.dump().find("NaN"), std::string::npos);
 }
 
 TEST(PlantStepExperiment, SolverFailureIsAFailedTrialWithItsReason) {
   // One internal step per communication step cannot reach the tolerance: CVODE gives up.
-  const run::ExperimentOutput out = run::execute(shipped({"plant.solver.max_internal_steps=1"}));
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), shipped({"plant.solver.max_internal_steps=1"}));
   EXPECT_EQ(out.metrics["trials"]["failed"].get<int>(), 1);
   const std::string reason = out.metrics["trials"]["failures"][0]["reason"].get<std::string>();
   EXPECT_NE(reason.find("CV_"), std::string::npos) << reason;
@@ -58,7 +59,7 @@ TEST(PlantStepExperiment, SolverFailureIsAFailedTrialWithItsReason) {
 }
 
 TEST(PlantStepExperiment, TraceIsDecimatedFromTheCommunicationSteps) {
-  const run::ExperimentOutput out = run::execute(shipped({"step_response.trace=true", "step_response.trace_every=0.5"}));
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), shipped({"step_response.trace=true", "step_response.trace_every=0.5"}));
   ASSERT_TRUE(out.trace_csv.has_value());
   // Header + samples at 0, 0.5, ..., 3.0 s.
   EXPECT_EQ(std::count(out.trace_csv->begin(), out.trace_csv->end(), '\n'), 1 + 7);

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "eeg_synth/subject_profile.hpp"
-#include "engine/run/calibration_session.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
 #include "engine/run/scenario_mapping.hpp"
 #include "engine/scenario/scenario.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/run/sampled_metrics.hpp"
+#include "engine/run/rakshit2020/sampled_metrics.hpp"
 
 using bcisim::run::first_crossing_time;
 using bcisim::run::settling_time;

@@ -6,6 +6,7 @@
 #include "eeg_synth/montage.hpp"
 #include "engine/scenario/decoders_config.hpp"
 #include "models/ml/classifier_factory.hpp"
+#include "engine/run/rakshit2020/experiments.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/eeg_config.hpp"
 #include "engine/scenario/scenario.hpp"
@@ -21,7 +22,7 @@ scenario::Scenario small(const std::vector<std::string>& extra = {}) {
 }  // namespace
 
 TEST(SynthExperiment, EveryCueAndCrossingIsLoggedPerSubject) {
-  const run::ExperimentOutput out = run::execute(small());
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), small());
   ASSERT_EQ(out.metrics["subjects"].size(), 2u);
   for (std::int64_t s = 0; s < 2; ++s) {
     int cues = 0, crossings = 0, erps = 0, elicited = 0;
@@ -43,7 +44,7 @@ TEST(SynthExperiment, EveryCueAndCrossingIsLoggedPerSubject) {
 }
 
 TEST(SynthExperiment, RecordingLengthAndLevelsAreThoseOfTheProtocol) {
-  const run::ExperimentOutput out = run::execute(small());
+  const run::ExperimentOutput out = run::execute(run::rakshit2020_experiments(), small());
   const auto& s0 = out.metrics["subjects"][0];
   // 2 s lead-in + 4 x 34 s (see tests/subject) at 200 Hz.
   EXPECT_EQ(s0["samples"].get<std::int64_t>(), (2 + 4 * 34) * 200);
@@ -55,8 +56,8 @@ TEST(SynthExperiment, RecordingLengthAndLevelsAreThoseOfTheProtocol) {
 }
 
 TEST(SynthExperiment, SubjectsDifferAndSeedsMatter) {
-  const run::ExperimentOutput a = run::execute(small());
-  const run::ExperimentOutput b = run::execute(small({"seed=7"}));
+  const run::ExperimentOutput a = run::execute(run::rakshit2020_experiments(), small());
+  const run::ExperimentOutput b = run::execute(run::rakshit2020_experiments(), small({"seed=7"}));
   EXPECT_NE(a.metrics["subjects"][0]["channel_rms_uv"]["Cz"], a.metrics["subjects"][1]["channel_rms_uv"]["Cz"]);
   EXPECT_NE(a.metrics["subjects"][0]["channel_rms_uv"]["Cz"], b.metrics["subjects"][0]["channel_rms_uv"]["Cz"]);
   // The subject's profile comes from the population seed, not the run seed.
@@ -66,7 +67,7 @@ TEST(SynthExperiment, SubjectsDifferAndSeedsMatter) {
 TEST(SynthExperiment, OtherRatesAndMontagesRun) {
   for (const char* fs : {"128", "250", "512"}) {
     const run::ExperimentOutput out =
-        run::execute(small({std::string("eeg.sampling_rate=") + fs, "eeg.channels=[FPz, O1, Oz, O2, T7, T8, Cz]", "subjects.count=1"}));
+        run::execute(run::rakshit2020_experiments(), small({std::string("eeg.sampling_rate=") + fs, "eeg.channels=[FPz, O1, Oz, O2, T7, T8, Cz]", "subjects.count=1"}));
     EXPECT_EQ(out.metrics["subjects"][0]["samples"].get<std::int64_t>(), (2 + 4 * 34) * std::stoll(fs)) << fs;
   }
 }
@@ -84,10 +85,10 @@ TEST(ScenarioChoices, ClassifierNamesAreThoseOfModelsMl) {
 
 TEST(SynthExperiment, ReportsProgressPerSubjectAndLeavesResultsUnchanged) {
   std::vector<std::pair<std::int64_t, std::int64_t>> seen;
-  const run::ExperimentOutput with = run::execute(small(), nullptr, [&](std::string_view, std::int64_t done, std::int64_t total) {
+  const run::ExperimentOutput with = run::execute(run::rakshit2020_experiments(), small(), nullptr, [&](std::string_view, std::int64_t done, std::int64_t total) {
     seen.emplace_back(done, total);
   });
-  const run::ExperimentOutput without = run::execute(small());
+  const run::ExperimentOutput without = run::execute(run::rakshit2020_experiments(), small());
   EXPECT_EQ(seen, (std::vector<std::pair<std::int64_t, std::int64_t>>{{0, 2}, {1, 2}, {2, 2}}));
   EXPECT_EQ(with.metrics.dump(), without.metrics.dump());
 }

@@ -1,4 +1,4 @@
-#include "engine/run/decoder_evaluation.hpp"
+#include "engine/run/decoding/decoder_evaluation.hpp"
 
 #include <cmath>
 #include <stdexcept>

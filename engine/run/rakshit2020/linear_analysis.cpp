@@ -1,4 +1,6 @@
-#include "engine/run/linear_analysis.hpp"
+#include "engine/run/rakshit2020/linear_analysis.hpp"
+
+#include "engine/run/scenario_mapping.hpp"
 
 #include "models/plant/paper_transfer_functions.hpp"
 
@@ -19,6 +21,18 @@ LinearAnalysisResult analyze_linear_loop(const LinearAnalysisInput& in) {
   const plant::TransferFunction closed = plant::feedback(in.gain * r.open_loop_without_gain);
   r.step = plant::step_metrics(closed, in.step_duration_s, in.step_dt_s);
   return r;
+}
+
+LinearAnalysisInput to_linear_analysis_input(const scenario::Scenario& s) {
+  LinearAnalysisInput in;
+  in.motor = to_motor_params(s.plant.motor);
+  in.lambda_per_s = s.analysis.lambda;
+  in.delta_t_s = s.analysis.delta_t;
+  in.coefficients = s.analysis.coefficients;
+  in.gain = s.analysis.gain;
+  in.step_duration_s = s.analysis.step_duration;
+  in.step_dt_s = s.analysis.step_dt;
+  return in;
 }
 
 }  // namespace bcisim::run

@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/run/calibration_session.hpp"
-#include "engine/run/decoder_evaluation.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
+#include "engine/run/decoding/decoder_evaluation.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::run {

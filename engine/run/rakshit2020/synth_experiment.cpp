@@ -1,4 +1,4 @@
-#include "engine/run/synth_experiment.hpp"
+#include "engine/run/rakshit2020/synth_experiment.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include "eeg_synth/edf_writer.hpp"
 #include "eeg_synth/subject_profile.hpp"
-#include "engine/run/calibration_session.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
 #include "engine/run/file_digest.hpp"
 #include "engine/run/text_format.hpp"
 

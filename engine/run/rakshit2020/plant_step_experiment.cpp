@@ -1,4 +1,4 @@
-#include "engine/run/plant_step_experiment.hpp"
+#include "engine/run/rakshit2020/plant_step_experiment.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "engine/kernel/simulator.hpp"
-#include "engine/run/linear_analysis.hpp"
-#include "engine/run/sampled_metrics.hpp"
+#include "engine/run/rakshit2020/linear_analysis.hpp"
+#include "engine/run/rakshit2020/sampled_metrics.hpp"
 #include "engine/run/scenario_mapping.hpp"
 #include "engine/run/text_format.hpp"
 #include "models/plant/dc_motor.hpp"

@@ -1,4 +1,4 @@
-#include "engine/run/closed_loop_arm.hpp"
+#include "engine/run/rakshit2020/closed_loop_arm.hpp"
 
 #include <numbers>
 #include <stdexcept>

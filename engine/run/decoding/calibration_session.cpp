@@ -1,4 +1,4 @@
-#include "engine/run/calibration_session.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
 
 #include <cstdio>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "engine/run/decoders_experiment.hpp"
+#include "engine/run/rakshit2020/decoders_experiment.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "engine/run/csv.hpp"
-#include "engine/run/calibration_session.hpp"
-#include "engine/run/decoder_catalog.hpp"
-#include "engine/run/decoder_evaluation.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
+#include "engine/run/decoding/decoder_catalog.hpp"
+#include "engine/run/decoding/decoder_evaluation.hpp"
 #include "engine/run/text_format.hpp"
 #include "models/decoders/preprocessor.hpp"
 #include "models/ml/friedman_test.hpp"

@@ -1,4 +1,4 @@
-#include "engine/run/sampled_metrics.hpp"
+#include "engine/run/rakshit2020/sampled_metrics.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "engine/run/online_decoding.hpp"
+#include "engine/run/decoding/online_decoding.hpp"
 
 #include "engine/kernel/hash.hpp"
 
@@ -13,8 +13,8 @@
 
 #include <unistd.h>
 
-#include "engine/run/calibration_session.hpp"
-#include "engine/run/decoder_catalog.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
+#include "engine/run/decoding/decoder_catalog.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace bcisim::run {

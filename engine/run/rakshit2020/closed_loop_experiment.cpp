@@ -1,4 +1,4 @@
-#include "engine/run/closed_loop_experiment.hpp"
+#include "engine/run/rakshit2020/closed_loop_experiment.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,8 +16,8 @@
 #include "engine/kernel/simulator.hpp"
 #include "engine/kernel/units.hpp"
 #include "engine/run/csv.hpp"
-#include "engine/run/closed_loop_arm.hpp"
-#include "engine/run/online_decoding.hpp"
+#include "engine/run/rakshit2020/closed_loop_arm.hpp"
+#include "engine/run/decoding/online_decoding.hpp"
 #include "engine/run/scenario_mapping.hpp"
 #include "engine/run/text_format.hpp"
 #include "engine/scenario/scenario_error.hpp"

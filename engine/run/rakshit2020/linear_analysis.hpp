@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/scenario/analysis_config.hpp"
+#include "engine/scenario/scenario_config.hpp"
 #include "models/plant/dc_motor_params.hpp"
 #include "models/plant/root_locus.hpp"
 #include "models/plant/step_response.hpp"
@@ -38,5 +39,8 @@ struct LinearAnalysisResult {
 // Open loop G1(s)|_{v0=1} G2(s) with the motor of the chosen coefficients.
 plant::TransferFunction paper_open_loop(const LinearAnalysisInput& in);
 LinearAnalysisResult analyze_linear_loop(const LinearAnalysisInput& in);
+
+// The scenario's plant and analysis sections as the analysis' input.
+LinearAnalysisInput to_linear_analysis_input(const scenario::Scenario& s);
 
 }  // namespace bcisim::run

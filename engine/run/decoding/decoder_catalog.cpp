@@ -1,4 +1,4 @@
-#include "engine/run/decoder_catalog.hpp"
+#include "engine/run/decoding/decoder_catalog.hpp"
 
 #include <stdexcept>
 

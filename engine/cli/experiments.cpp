@@ -1,0 +1,17 @@
+#include "engine/cli/experiments.hpp"
+
+#include "engine/run/rakshit2020/experiments.hpp"
+
+namespace bcisim::cli {
+
+const run::ExperimentRegistry& all_experiments() {
+  // Built once per process, immutable afterwards; the executable's one table of experiments.
+  static const run::ExperimentRegistry registry = [] {
+    run::ExperimentRegistry r;
+    run::add_rakshit2020_experiments(r);  // Rakshit, Konar, Nagar 2020
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace bcisim::cli

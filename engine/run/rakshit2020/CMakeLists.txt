@@ -1,0 +1,13 @@
+# bcisim_rakshit2020: the experiments of Rakshit, Konar, Nagar 2020 (experiments.hpp lists them)
+# and what only they use: the Section IV linear analysis, the sampled step metrics, the closed
+# loop's arm.
+bcisim_library(bcisim_rakshit2020
+  linear_analysis.cpp
+  sampled_metrics.cpp
+  plant_step_experiment.cpp
+  synth_experiment.cpp
+  decoders_experiment.cpp
+  closed_loop_arm.cpp
+  closed_loop_experiment.cpp
+  experiments.cpp)
+target_link_libraries(bcisim_rakshit2020 PUBLIC bcisim_run bcisim_run_decoding bcisim_control bcisim_arm bcisim_plant)
