@@ -2,6 +2,7 @@
 // The closed loop of Rakshit 2020 (Sections II, IV, VII): the arm, the tasks, the
 // simulated person, the controller and the online decoding. Each struct is one scenario section.
 #include <array>
+#include <stdexcept>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -72,11 +73,15 @@ void visit_fields(V& v, TaskConfig& c) {
 }
 
 // ---- person ---------------------------------------------------------------------------------
-inline constexpr std::array<std::string_view, 2> kLinkSelectionChoices{"largest_error", "fixed_order"};
+enum class LinkSelection { kLargestError, kFixedOrder };
+inline constexpr std::array<EnumChoice<LinkSelection>, 2> kLinkSelectionChoices{{
+    {LinkSelection::kLargestError, "largest_error", "the person picks the link with the largest remaining error (Section II.A, dynamic selection)"},
+    {LinkSelection::kFixedOrder, "fixed_order", "task.links in order (the MI+ErrP baseline)"},
+}};
 inline constexpr std::array<std::string_view, 2> kCrossingErpChoices{"p300", "errp"};
 
 struct PersonConfig {
-  std::string link_selection = "largest_error";
+  LinkSelection link_selection = LinkSelection::kLargestError;
   double gaze_shift = 0.5;               // s
   double gaze_timeout = 10.0;            // s
   double selection_reaction = 0.4;       // s
@@ -91,10 +96,7 @@ struct PersonConfig {
 
 template <class V>
 void visit_fields(V& v, PersonConfig& c) {
-  v.string("link_selection", c.link_selection,
-           {.choices = kLinkSelectionChoices,
-            .doc = "largest_error: the person picks the link with the largest remaining error (Section II.A, dynamic selection); "
-                   "fixed_order: task.links in order (the MI+ErrP baseline)"});
+  v.enumeration("link_selection", c.link_selection, {.choices = kLinkSelectionChoices, .doc = "How the person chooses the next link"});
   v.number("gaze_shift", c.gaze_shift, {.unit = "s", .min = 0, .max = 10, .doc = "From deciding on a link to gazing at its LED (ITR's gaze shift)"});
   v.number("gaze_timeout", c.gaze_timeout, {.unit = "s", .min = 0.5, .max = 600, .doc = "The person gives the link up if no selection arrives in this time"});
   v.number("selection_reaction", c.selection_reaction,
@@ -116,15 +118,24 @@ void visit_fields(V& v, PersonConfig& c) {
 }
 
 // ---- controller -----------------------------------------------------------------------------
-inline constexpr std::array<std::string_view, 3> kStrategyChoices{"p300_reversal", "mi_only", "mi_errp"};
-inline constexpr std::array<std::string_view, 2> kDecayChoices{"continuous", "per_crossing"};
+enum class ControlStrategy { kP300Reversal, kMiOnly, kMiErrp };
+inline constexpr std::array<EnumChoice<ControlStrategy>, 3> kStrategyChoices{{
+    {ControlStrategy::kP300Reversal, "p300_reversal", "the proposed scheme (Section II.C, eq. (11))"},
+    {ControlStrategy::kMiOnly, "mi_only", "open loop, motion while MI is decoded"},
+    {ControlStrategy::kMiErrp, "mi_errp", "fixed link order, stop at the ErrP and turn back by errp_offset (their ref. [14], Table XI)"},
+}};
+enum class DecayMode { kContinuous, kPerCrossing };
+inline constexpr std::array<EnumChoice<DecayMode>, 2> kDecayChoices{{
+    {DecayMode::kContinuous, "continuous", "V = s v0 exp(-lambda (t - t0)) throughout (default)"},
+    {DecayMode::kPerCrossing, "per_crossing", "the speed drops by exp(-lambda dT) only at each reversal, constant in between"},
+}};
 
 struct ControllerConfig {
-  std::string strategy = "p300_reversal";
+  ControlStrategy strategy = ControlStrategy::kP300Reversal;
   double v0 = 4.0;                 // V
   double lambda = 0.5;             // 1/s
   double epsilon = 0.1;            // V
-  std::string decay = "continuous";
+  DecayMode decay = DecayMode::kContinuous;
   double per_crossing_dt = 0.0;    // s
   double reversal_pause = 0.0;     // s
   double mi_only_voltage = 2.0;    // V
@@ -136,19 +147,13 @@ struct ControllerConfig {
 
 template <class V>
 void visit_fields(V& v, ControllerConfig& c) {
-  v.string("strategy", c.strategy,
-           {.choices = kStrategyChoices,
-            .doc = "p300_reversal: the proposed scheme (Section II.C, eq. (11)); mi_only: open loop, motion while MI is decoded; "
-                   "mi_errp: fixed link order, stop at the ErrP and turn back by errp_offset (their ref. [14], Table XI)"});
+  v.enumeration("strategy", c.strategy, {.choices = kStrategyChoices, .doc = "The controller of the closed loop (Table IX's three schemes)"});
   v.number("v0", c.v0, {.unit = "V", .min = 0, .min_exclusive = true, .max = 24,
                         .doc = "Start-up armature voltage v0 = K of eq. (11)/(19) (stable loop for K < 4.11, Section IV)"});
   v.number("lambda", c.lambda, {.unit = "1/s", .min = 0, .min_exclusive = true, .max = 100, .doc = "Decay factor lambda of eq. (11) (Table X: 0.1, 0.5, 1)"});
   v.number("epsilon", c.epsilon, {.unit = "V", .min = 0, .min_exclusive = true, .max = 24,
                                   .doc = "The link stops once v0 exp(-lambda (t - t0)) falls below this (pseudo-code: lower limit of the speed)"});
-  v.string("decay", c.decay,
-           {.choices = kDecayChoices,
-            .doc = "continuous: V = s v0 exp(-lambda (t - t0)) throughout (default); per_crossing: the speed drops by exp(-lambda dT) only at "
-                   "each reversal, constant in between"});
+  v.enumeration("decay", c.decay, {.choices = kDecayChoices, .doc = "How eq. (11)'s voltage decays"});
   v.number("per_crossing_dt", c.per_crossing_dt,
            {.unit = "s", .min = 0, .max = 100,
             .doc = "decay: per_crossing only: 0 drops the speed by exp(-lambda dT) with dT the time since the last reversal; "
@@ -162,8 +167,48 @@ void visit_fields(V& v, ControllerConfig& c) {
 }
 
 // ---- online decoding ------------------------------------------------------------------------
-inline constexpr std::array<std::string_view, 3> kDecoderSourceChoices{"real", "oracle", "reference"};
-inline constexpr std::array<std::string_view, 4> kDecoderOverrideChoices{"default", "real", "oracle", "reference"};
+// The decoder families of the closed loop, named as in the scenario keys (ssvep_source, mi_oracle, ...).
+enum class DecoderFamily { kSsvep, kMi, kP300, kErrp };
+inline constexpr std::array<DecoderFamily, 4> kDecoderFamilies{DecoderFamily::kSsvep, DecoderFamily::kMi, DecoderFamily::kP300,
+                                                               DecoderFamily::kErrp};
+constexpr std::string_view to_string(DecoderFamily f) {
+  switch (f) {
+    case DecoderFamily::kSsvep: return "ssvep";
+    case DecoderFamily::kMi: return "mi";
+    case DecoderFamily::kP300: return "p300";
+    case DecoderFamily::kErrp: return "errp";
+  }
+  return "?";
+}
+
+// The family of a name as scenario lists write it (evaluation.decoders, person.crossing_erps):
+// the lists' own choices guarantee a known name (std::invalid_argument otherwise).
+inline DecoderFamily decoder_family_named(std::string_view name) {
+  for (const DecoderFamily f : kDecoderFamilies)
+    if (to_string(f) == name) return f;
+  throw std::invalid_argument("unknown decoder family " + std::string(name));
+}
+
+// Where a decoder's decisions come from.
+enum class DecoderSource { kReal, kOracle, kReference, kDefault /* per-family override only: online.source */ };
+inline constexpr std::array<EnumChoice<DecoderSource>, 3> kDecoderSourceChoices{{
+    {DecoderSource::kReal, "real", "the decoders of Section III calibrated per subject on a simulated calibration session"},
+    {DecoderSource::kOracle, "oracle", "their oracle twins (the *_oracle sections), which read the person's true state"},
+    {DecoderSource::kReference, "reference",
+     "the field-standard methods of `bcisim evaluate`'s reference table (CCA + LDA, CSP + LDA, ERP waveform + shrinkage LDA; not the "
+     "paper's), calibrated the same way (no ErrP reference: errp falls back to real)"},
+}};
+inline constexpr std::array<EnumChoice<DecoderSource>, 4> kDecoderOverrideChoices{{
+    {DecoderSource::kDefault, "default", "online.source"},
+    {DecoderSource::kReal, "real", "the paper's decoder"},
+    {DecoderSource::kOracle, "oracle", "its oracle twin"},
+    {DecoderSource::kReference, "reference", "the reference method"},
+}};
+constexpr std::string_view to_string(DecoderSource s) {
+  for (const auto& c : kDecoderOverrideChoices)
+    if (c.value == s) return c.name;
+  return "?";
+}
 
 struct OracleTwinConfig {
   double accuracy = 1.0;
@@ -180,11 +225,11 @@ void visit_fields(V& v, OracleTwinConfig& c) {
 }
 
 struct OnlineConfig {
-  std::string source = "real";
-  std::string ssvep_source = "default";
-  std::string mi_source = "default";
-  std::string p300_source = "default";
-  std::string errp_source = "default";
+  DecoderSource source = DecoderSource::kReal;
+  DecoderSource ssvep_source = DecoderSource::kDefault;
+  DecoderSource mi_source = DecoderSource::kDefault;
+  DecoderSource p300_source = DecoderSource::kDefault;
+  DecoderSource errp_source = DecoderSource::kDefault;
   double window = 1.0;              // s
   double hop = 0.1;                 // s
   std::int64_t ssvep_consecutive = 2;
@@ -202,15 +247,10 @@ struct OnlineConfig {
 
 template <class V>
 void visit_fields(V& v, OnlineConfig& c) {
-  v.string("source", c.source,
-           {.choices = kDecoderSourceChoices,
-            .doc = "real: the decoders of Section III calibrated per subject on a simulated calibration session; "
-                   "oracle: their oracle twins (the *_oracle sections), which read the person's true state; "
-                   "reference: the field-standard methods of `bcisim evaluate`'s reference table (CCA + LDA, CSP + LDA, "
-                   "ERP waveform + shrinkage LDA; not the paper's), calibrated the same way (no ErrP reference: errp falls back to real)"});
-  for (auto [key, value] : {std::pair<std::string_view, std::string*>{"ssvep_source", &c.ssvep_source}, {"mi_source", &c.mi_source},
+  v.enumeration("source", c.source, {.choices = kDecoderSourceChoices, .doc = "Where every decoder's decisions come from"});
+  for (auto [key, value] : {std::pair<std::string_view, DecoderSource*>{"ssvep_source", &c.ssvep_source}, {"mi_source", &c.mi_source},
                              {"p300_source", &c.p300_source}, {"errp_source", &c.errp_source}}) {
-    v.string(key, *value, {.choices = kDecoderOverrideChoices, .doc = "This decoder's source: default (online.source), real, oracle or reference"});
+    v.enumeration(key, *value, {.choices = kDecoderOverrideChoices, .doc = "This decoder's source"});
   }
   v.number("window", c.window, {.unit = "s", .min = 0.1, .max = 10, .doc = "Sliding window of every decoder (Section V.C: 1 s)"});
   v.number("hop", c.hop, {.unit = "s", .min = 0.005, .max = 10, .doc = "A decision of every decoder every hop"});
@@ -232,14 +272,25 @@ void visit_fields(V& v, OnlineConfig& c) {
   v.section("errp_oracle", c.errp_oracle, {.doc = "Oracle twin of the ErrP decoder (source: oracle)."});
 }
 
-// The source ("real", "oracle" or "reference") of one decoder family ("ssvep", "mi", "p300",
-// "errp"). The ErrP has no reference method: "reference" by default (online.source) means its
-// real decoder; asking for it explicitly (errp_source: reference) is refused at load.
-inline std::string decoder_source(const OnlineConfig& c, std::string_view family) {
-  const std::string& o = family == "ssvep" ? c.ssvep_source : family == "mi" ? c.mi_source : family == "p300" ? c.p300_source : c.errp_source;
-  const std::string& source = o == "default" ? c.source : o;
-  if (family == "errp" && source == "reference") return "real";
+// The source (real, oracle or reference; never kDefault) of one decoder family. The ErrP has no
+// reference method: reference by default (online.source) means its real decoder; asking for it
+// explicitly (errp_source: reference) is refused at load.
+inline DecoderSource decoder_source(const OnlineConfig& c, DecoderFamily family) {
+  const DecoderSource o = family == DecoderFamily::kSsvep ? c.ssvep_source
+                          : family == DecoderFamily::kMi  ? c.mi_source
+                          : family == DecoderFamily::kP300 ? c.p300_source
+                                                           : c.errp_source;
+  const DecoderSource source = o == DecoderSource::kDefault ? c.source : o;
+  if (family == DecoderFamily::kErrp && source == DecoderSource::kReference) return DecoderSource::kReal;
   return source;
+}
+
+// The scenario's name of an enumeration value (the text the scenario file holds).
+template <class E, std::size_t N>
+constexpr std::string_view choice_name(const std::array<EnumChoice<E>, N>& choices, E value) {
+  for (const auto& c : choices)
+    if (c.value == value) return c.name;
+  return "?";
 }
 
 // ---- trace ----------------------------------------------------------------------------------

@@ -79,9 +79,9 @@ void check_cross_fields(const Tree& tree, const Scenario& s) {
                         "one LED frequency per driven link for the closed loop (3, Table II)",
                         std::to_string(s.calibration.ssvep_frequencies.size()) + " values");
   }
-  if (s.online.errp_source == "reference") {
+  if (s.online.errp_source == DecoderSource::kReference) {
     throw ScenarioError(origin_of(tree, "online.errp_source"), "online.errp_source",
-                        "default, real or oracle (the ErrP decoder has no reference method)", s.online.errp_source);
+                        "default, real or oracle (the ErrP decoder has no reference method)", "reference");
   }
   if (!s.arm.home_deg.empty() && s.arm.home_deg.size() != 6) {
     throw ScenarioError(origin_of(tree, "arm.home"), "arm.home", "six joint angles (or none: the URDF's home pose)",

@@ -27,7 +27,12 @@
 
 namespace {
 
+
+
 using namespace bcisim;
+
+const std::vector<scenario::DecoderFamily> kFamilies{scenario::DecoderFamily::kSsvep, scenario::DecoderFamily::kMi,
+                                                   scenario::DecoderFamily::kP300};
 
 const scenario::Scenario& loop_scenario() {
   static const scenario::Scenario sc = [] {
@@ -41,7 +46,7 @@ const scenario::Scenario& loop_scenario() {
 
 const run::CalibratedDecoders& decoders() {
   static const run::CalibratedDecoders d =
-      run::calibrate_online_decoders(loop_scenario(), 0, {"ssvep", "mi", "p300"}, run::default_calibration_cache());
+      run::calibrate_online_decoders(loop_scenario(), 0, kFamilies, run::default_calibration_cache());
   return d;
 }
 
@@ -88,7 +93,7 @@ BENCHMARK(BM_PhysicsOnly)->Unit(benchmark::kMillisecond);
 void BM_EegOnly(benchmark::State& state) {
   const auto& sc = loop_scenario();
   const auto profile = eeg::draw_subject(eeg::PopulationParams{}, sc.subjects.population_seed, 0);
-  run::OnlineDecoderBank bank(sc, {"ssvep", "mi", "p300"}, &decoders());
+  run::OnlineDecoderBank bank(sc, kFamilies, &decoders());
   eeg::EegGenerator gen(eeg::make_montage(sc.eeg.channels), sc.eeg.sampling_rate, profile, eeg::GeneratorKey{.seed = 1, .subject = 0},
                         run::to_generator_options(sc.eeg));
   const auto block_n = static_cast<std::int64_t>(sc.online.hop * static_cast<double>(sc.eeg.sampling_rate));
@@ -108,7 +113,7 @@ BENCHMARK(BM_EegOnly)->Unit(benchmark::kMillisecond);
 
 void BM_DecodingOnly(benchmark::State& state) {
   const auto& sc = loop_scenario();
-  run::OnlineDecoderBank bank(sc, {"ssvep", "mi", "p300"}, &decoders());
+  run::OnlineDecoderBank bank(sc, kFamilies, &decoders());
   // Fill the windows with simulated EEG once; the cost of a decision does not depend on it.
   const auto profile = eeg::draw_subject(eeg::PopulationParams{}, sc.subjects.population_seed, 0);
   eeg::EegGenerator gen(eeg::make_montage(sc.eeg.channels), sc.eeg.sampling_rate, profile, eeg::GeneratorKey{.seed = 1, .subject = 0},
@@ -117,7 +122,7 @@ void BM_DecodingOnly(benchmark::State& state) {
   gen.generate(block.cols(), block);
   bank.push(block);
   auto rng = kernel::RandomStream::from_seed(3);
-  const std::vector<std::string> families{"ssvep", "mi", "p300"};
+  const std::vector<scenario::DecoderFamily>& families = kFamilies;
   double sim_s = 0.0;
   for (auto _ : state) {
     const int hops = static_cast<int>(kPartSeconds / sc.online.hop);

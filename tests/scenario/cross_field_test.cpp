@@ -42,8 +42,8 @@ TEST(CrossField, TheErrpHasNoReferenceDecoder) {
                 ":4:16: online.errp_source: expected default, real or oracle (the ErrP decoder has no reference method), got reference");
   // online.source: reference is fine: the ErrP then uses its real decoder.
   const auto ok = dir.write("ok.yaml", "name: t\nexperiment: closed_loop\nonline:\n  source: reference\n");
-  EXPECT_EQ(decoder_source(load_scenario(ok).online, "errp"), "real");
-  EXPECT_EQ(decoder_source(load_scenario(ok).online, "p300"), "reference");
+  EXPECT_EQ(decoder_source(load_scenario(ok).online, DecoderFamily::kErrp), DecoderSource::kReal);
+  EXPECT_EQ(decoder_source(load_scenario(ok).online, DecoderFamily::kP300), DecoderSource::kReference);
 }
 
 }  // namespace

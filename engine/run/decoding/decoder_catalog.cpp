@@ -72,10 +72,12 @@ DecoderFactory factory(O options) {
 
 }  // namespace
 
-DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, const std::string& family) {
+DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, scenario::DecoderFamily family) {
+  using scenario::DecoderFamily;
   DecoderFamilyPlan plan;
-  plan.key = family;
-  if (family == "ssvep") {
+  plan.family = family;
+  plan.key = std::string(scenario::to_string(family));
+  if (family == DecoderFamily::kSsvep) {
     plan.epochs = EpochFamily::kSsvep;
     plan.paper_ca_percent = 95.9;
     const auto base = ssvep_options(s);
@@ -93,7 +95,7 @@ DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, const std::st
     cca.stimulus_hz = s.calibration.ssvep_frequencies;
     cca.fs_hz = static_cast<double>(s.eeg.sampling_rate);
     plan.references.push_back({"CCA (3 harmonics) + LDA", factory<decoders::CcaSsvepDecoder>(cca)});
-  } else if (family == "mi") {
+  } else if (family == DecoderFamily::kMi) {
     plan.epochs = EpochFamily::kMi;
     plan.paper_ca_percent = 98.1;
     const auto base = mi_options(s);
@@ -125,7 +127,7 @@ DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, const std::st
       o.screening.z_max = 0.0;
       plan.references.push_back({"CSP + LDA, whole window", factory<decoders::MiDecoder>(o)});
     }
-  } else if (family == "p300") {
+  } else if (family == DecoderFamily::kP300) {
     plan.epochs = EpochFamily::kP300;
     plan.paper_ca_percent = 93.3;
     const auto base = p300_options(s);
@@ -146,15 +148,13 @@ DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, const std::st
       o.classifier = "lda_shrinkage";
       plan.references.push_back({"ERP waveform + shrinkage LDA", factory<decoders::P300Decoder>(o)});
     }
-  } else if (family == "errp") {
+  } else if (family == DecoderFamily::kErrp) {
     // The MI+ErrP baseline's decoder (their ref. [14]); calibrated on the crossing slides like the
     // P300 decoder when person.crossing_erps includes errp. No Table of paper 1 evaluates it.
     plan.epochs = EpochFamily::kP300;
     auto o = decoders::errp_default_options();
     o.fs_hz = static_cast<double>(s.eeg.sampling_rate);
     plan.configured = factory<decoders::ErrpDecoder>(o);
-  } else {
-    throw std::invalid_argument("unknown decoder family " + family);
   }
   return plan;
 }

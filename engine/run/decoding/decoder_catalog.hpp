@@ -17,7 +17,8 @@ struct NamedFactory {
 };
 
 struct DecoderFamilyPlan {
-  std::string key;  // "ssvep", "mi", "p300" (metrics.json keys)
+  scenario::DecoderFamily family = scenario::DecoderFamily::kSsvep;
+  std::string key;  // the family's name, "ssvep", "mi", "p300", "errp" (metrics.json keys)
   EpochFamily epochs;
   DecoderFactory configured;                // the scenario's decoder
   std::vector<NamedFactory> classifiers;    // Table XIV / XV / XVI columns
@@ -28,6 +29,6 @@ struct DecoderFamilyPlan {
   double paper_ca_percent = 0.0;            // Table V average, for side-by-side printing
 };
 
-DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& scenario, const std::string& family);
+DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& scenario, scenario::DecoderFamily family);
 
 }  // namespace bcisim::run

@@ -26,7 +26,7 @@ constexpr int kCacheFormat = 5;  // 4: MI models carry the eq. (1) screening; 5:
 
 // Everything that shapes a subject's calibrated model, as text: the scenario reduced to the
 // sections that feed the calibration (the resolved YAML of a default scenario carrying them).
-std::string cache_identity(const scenario::Scenario& sc, std::uint64_t index, const std::string& family) {
+std::string cache_identity(const scenario::Scenario& sc, std::uint64_t index, const std::string& model) {
   scenario::Scenario k;
   k.name = "calibration";
   k.seed = sc.seed;
@@ -38,15 +38,16 @@ std::string cache_identity(const scenario::Scenario& sc, std::uint64_t index, co
   k.online.hop = sc.online.hop;
   k.online.erp_false_positive_rate = sc.online.erp_false_positive_rate;
   k.person.crossing_erps = sc.person.crossing_erps;
-  return scenario::resolved_yaml(k) + "\nfamily: " + family + "\nsubject: " + std::to_string(index) +
+  return scenario::resolved_yaml(k) + "\nfamily: " + model + "\nsubject: " + std::to_string(index) +
          "\nformat: " + std::to_string(kCacheFormat) + "\n";
 }
 
+// `model`: the family's name, or "<family>-reference" for its reference method.
 std::filesystem::path cache_file(const std::filesystem::path& dir, const scenario::Scenario& sc, std::uint64_t index,
-                                 const std::string& family) {
+                                 const std::string& model) {
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(kernel::fnv1a64(cache_identity(sc, index, family))));
-  return dir / (family + "_s" + std::to_string(index) + "_" + hash + ".json");
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(kernel::fnv1a64(cache_identity(sc, index, model))));
+  return dir / (model + "_s" + std::to_string(index) + "_" + hash + ".json");
 }
 
 std::optional<nlohmann::json> read_cached(const std::filesystem::path& file) {
@@ -102,11 +103,30 @@ decoders::OracleOptions oracle_options(const scenario::OracleTwinConfig& c, doub
   return decoders::OracleOptions{.accuracy = c.accuracy, .false_positive_rate = per_hop, .latency_s = c.latency};
 }
 
-std::vector<int> family_labels(const std::string& family) {
-  if (family == "ssvep") return {0, 1, 2, 3};
-  if (family == "mi") return {0, 1, 2};
-  return {0, 1};
+// The labels a family's oracle twin decides among: SSVEP 0 (no stimulus) and one per LED (the
+// links' LEDs, calibration.ssvep_frequencies, in order); MI 0 (rest), 1 (left), 2 (right); an ERP
+// 0 or 1.
+std::vector<int> family_labels(const scenario::Scenario& sc, scenario::DecoderFamily family) {
+  std::vector<int> labels{0, 1};
+  if (family == scenario::DecoderFamily::kSsvep) {
+    for (std::size_t i = 1; i < sc.calibration.ssvep_frequencies.size(); ++i) labels.push_back(static_cast<int>(i) + 1);
+  } else if (family == scenario::DecoderFamily::kMi) {
+    labels.push_back(2);
+  }
+  return labels;
 }
+
+const scenario::OracleTwinConfig& oracle_config(const scenario::OnlineConfig& online, scenario::DecoderFamily family) {
+  switch (family) {
+    case scenario::DecoderFamily::kSsvep: return online.ssvep_oracle;
+    case scenario::DecoderFamily::kMi: return online.mi_oracle;
+    case scenario::DecoderFamily::kP300: return online.p300_oracle;
+    case scenario::DecoderFamily::kErrp: return online.errp_oracle;
+  }
+  return online.errp_oracle;
+}
+
+bool is_erp(scenario::DecoderFamily family) { return family == scenario::DecoderFamily::kP300 || family == scenario::DecoderFamily::kErrp; }
 
 // The ERP detector's online threshold (CalibratedDecoders::erp_threshold): scores of every
 // sliding window of the calibration session that ends at a hop boundary and holds no crossing's
@@ -150,20 +170,21 @@ std::filesystem::path default_calibration_cache() {
 }
 
 CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::uint64_t index,
-                                             const std::vector<std::string>& families, const std::filesystem::path& cache_dir) {
+                                             const std::vector<scenario::DecoderFamily>& families, const std::filesystem::path& cache_dir) {
   CalibratedDecoders out;
   std::optional<CalibrationRecording> recording;  // simulated only if some family is not cached
-  for (const std::string& family : families) {
+  for (const scenario::DecoderFamily family : families) {
+    const std::string name(scenario::to_string(family));
     const DecoderFamilyPlan plan = decoder_family_plan(sc, family);
     // online.<family>_source: reference swaps the paper's pipeline for the family's reference
     // method (its own cache entry).
-    const bool reference = scenario::decoder_source(sc.online, family) == "reference";
-    if (reference && plan.references.empty()) throw std::logic_error("no reference decoder for " + family);
+    const bool reference = scenario::decoder_source(sc.online, family) == scenario::DecoderSource::kReference;
+    if (reference && plan.references.empty()) throw std::logic_error("no reference decoder for " + name);
     const DecoderFactory& make = reference ? plan.references.front().make : plan.configured;
-    const std::string model = reference ? family + "-reference" : family;
+    const std::string model = reference ? name + "-reference" : name;
     std::unique_ptr<decoders::Decoder> decoder = make();
     const std::filesystem::path file = cache_dir.empty() ? std::filesystem::path{} : cache_file(cache_dir, sc, index, model);
-    const bool erp = family == "p300" || family == "errp";
+    const bool erp = is_erp(family);
     if (!file.empty()) {
       if (auto cached = read_cached(file)) {
         try {
@@ -181,7 +202,8 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
     const Eigen::MatrixXd pre = preprocess_causal(decoder->preprocess(), *recording);
     const auto epochs = calibration_epochs(recording->session, pre, recording->fs_hz, sc.calibration.ssvep_frequencies,
                                            plan.epochs, sc.online.window);
-    kernel::RandomStream rng(kernel::StreamKey{.seed = sc.seed, .subject = index, .path = "online/calibrate/" + family});
+    const std::string stream_path = "online/calibrate/" + name;
+    kernel::RandomStream rng(kernel::StreamKey{.seed = sc.seed, .subject = index, .path = stream_path});
     decoder->calibrate(epochs, rng);
     nlohmann::json entry{{"model", decoder->to_json()}};
     if (erp) {
@@ -195,15 +217,17 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
   return out;
 }
 
-OnlineDecoderBank::OnlineDecoderBank(const scenario::Scenario& sc, const std::vector<std::string>& families,
+OnlineDecoderBank::OnlineDecoderBank(const scenario::Scenario& sc, const std::vector<scenario::DecoderFamily>& families,
                                      const CalibratedDecoders* real)
     : recorded_channels_(sc.eeg.channels) {
   const double fs = static_cast<double>(sc.eeg.sampling_rate);
   window_samples_ = static_cast<std::int64_t>(std::llround(sc.online.window * fs));
-  for (const std::string& family : families) {
+  for (const scenario::DecoderFamily family : families) {
     Stream s;
-    if (scenario::decoder_source(sc.online, family) != "oracle") {  // real or reference: calibrated
-      if (real == nullptr || !real->by_family.contains(family)) throw std::logic_error("no calibrated " + family + " decoder");
+    if (scenario::decoder_source(sc.online, family) != scenario::DecoderSource::kOracle) {  // real or reference: calibrated
+      if (real == nullptr || !real->by_family.contains(family)) {
+        throw std::logic_error("no calibrated " + std::string(scenario::to_string(family)) + " decoder");
+      }
       s.decoder = real->by_family.at(family).get();
       if (auto t = real->erp_threshold.find(family); t != real->erp_threshold.end()) s.erp_threshold = t->second;
       s.preprocessor = std::make_unique<decoders::StreamPreprocessor>(s.decoder->preprocess(), recorded_channels_, fs);
@@ -213,11 +237,7 @@ OnlineDecoderBank::OnlineDecoderBank(const scenario::Scenario& sc, const std::ve
       s.ring = std::make_unique<eeg::Amplifier>(names, fs, window_samples_ + static_cast<std::int64_t>(std::llround(10.0 * fs)));
       s.window.resize(static_cast<Eigen::Index>(names.size()), window_samples_);
     } else {
-      const scenario::OracleTwinConfig& c = family == "ssvep" ? sc.online.ssvep_oracle
-                                            : family == "mi"  ? sc.online.mi_oracle
-                                            : family == "p300" ? sc.online.p300_oracle
-                                                               : sc.online.errp_oracle;
-      s.oracle.emplace(family_labels(family), oracle_options(c, sc.online.window, sc.online.hop));
+      s.oracle.emplace(family_labels(sc, family), oracle_options(oracle_config(sc.online, family), sc.online.window, sc.online.hop));
     }
     streams_.emplace(family, std::move(s));
   }
@@ -232,7 +252,7 @@ void OnlineDecoderBank::push(const Eigen::Ref<const Eigen::MatrixXd>& block) {
   }
 }
 
-std::optional<OnlineDecision> OnlineDecoderBank::decide(const std::string& family, int true_label, kernel::RandomStream& rng) {
+std::optional<OnlineDecision> OnlineDecoderBank::decide(scenario::DecoderFamily family, int true_label, kernel::RandomStream& rng) {
   Stream& s = streams_.at(family);
   if (s.decoder == nullptr) return OnlineDecision{s.oracle->decide(true_label, rng), s.oracle->latency_s()};
   if (!s.ring->window(s.ring->total_samples(), window_samples_, s.window)) return std::nullopt;

@@ -45,20 +45,17 @@ using kernel::kRadToDeg;
 // high-pass of the P300 chain settle (its transient lasts a few seconds).
 constexpr double kLeadInS = 5.0;
 
-enum class Strategy { kP300Reversal, kMiOnly, kMiErrp };
+using Strategy = scenario::ControlStrategy;
+using Family = scenario::DecoderFamily;
 
-Strategy strategy_of(const scenario::Scenario& sc) {
-  if (sc.controller.strategy == "mi_only") return Strategy::kMiOnly;
-  if (sc.controller.strategy == "mi_errp") return Strategy::kMiErrp;
-  return Strategy::kP300Reversal;
-}
+std::string_view strategy_name(const scenario::Scenario& sc) { return scenario::choice_name(scenario::kStrategyChoices, sc.controller.strategy); }
 
 // The decoders each strategy listens to (Table IX: "Only MI", "MI+ErrP", "Proposed scheme").
-std::vector<std::string> families_of(Strategy s) {
+std::vector<Family> families_of(Strategy s) {
   switch (s) {
-    case Strategy::kP300Reversal: return {"ssvep", "mi", "p300"};
-    case Strategy::kMiOnly: return {"mi"};
-    case Strategy::kMiErrp: return {"mi", "errp"};
+    case Strategy::kP300Reversal: return {Family::kSsvep, Family::kMi, Family::kP300};
+    case Strategy::kMiOnly: return {Family::kMi};
+    case Strategy::kMiErrp: return {Family::kMi, Family::kErrp};
   }
   return {};
 }
@@ -88,7 +85,7 @@ std::unique_ptr<control::LinkController> make_controller(const scenario::Scenari
       p.v0_v = c.v0;
       p.lambda_per_s = c.lambda;
       p.epsilon_v = c.epsilon;
-      p.decay = c.decay == "per_crossing" ? control::DecayMode::kPerCrossing : control::DecayMode::kContinuous;
+      p.decay = c.decay == scenario::DecayMode::kPerCrossing ? control::DecayMode::kPerCrossing : control::DecayMode::kContinuous;
       p.per_crossing_dt_s = c.per_crossing_dt;
       p.reversal_pause_s = c.reversal_pause;
       p.max_duration_s = limit;
@@ -121,6 +118,26 @@ control::Rotation rotation_of_mi(int label) {
 int mi_label_for_error(double error_rad) { return error_rad > 0 ? kMiRight : kMiLeft; }
 
 // One link movement, as written to trials.csv.
+// How a movement ended; a failure carries its reason (trials.csv: "failed: <reason>").
+enum class MovementEnd { kOk, kNoSelection, kNoMotion, kTimeLimit, kFailed };
+struct MovementStatus {
+  MovementEnd end = MovementEnd::kOk;
+  std::string failure;  // kFailed: why (a joint limit, a solver failure)
+
+  static MovementStatus failed_with(std::string reason) { return {MovementEnd::kFailed, std::move(reason)}; }
+  bool failed() const { return end == MovementEnd::kFailed; }
+  std::string text() const {
+    switch (end) {
+      case MovementEnd::kOk: return "ok";
+      case MovementEnd::kNoSelection: return "no_selection";
+      case MovementEnd::kNoMotion: return "no_motion";
+      case MovementEnd::kTimeLimit: return "time_limit";
+      case MovementEnd::kFailed: return "failed: " + failure;
+    }
+    return "?";
+  }
+};
+
 struct MovementRow {
   std::uint64_t subject = 0;
   std::uint64_t trial = 0;
@@ -128,7 +145,7 @@ struct MovementRow {
   int index = 0;                 // movement number in the trial
   int link = 0;                  // 1-based link moved
   int intended_link = 0;         // the link the person wanted (SSVEP may select another)
-  std::string status = "ok";     // ok | no_selection | no_motion | time_limit | failed: ...
+  MovementStatus status;
   double decide_s = 0.0;         // the person decides on the link
   std::optional<double> selected_s, motion_s;
   double end_s = 0.0;
@@ -185,7 +202,7 @@ class Trial {
                             sc_.task.settle_hold + sc_.person.gaze_shift + sc_.person.selection_reaction + 5.0;
     const double bound = kLeadInS + per_link * static_cast<double>(links_.size()) * 2.0;
     sim_.run_until(Time::from_seconds_rounded(bound));
-    close_row("time_limit");
+    close_row({MovementEnd::kTimeLimit, {}});
     return std::move(rows_);
   }
 
@@ -238,8 +255,8 @@ class Trial {
     if (stage_ == Stage::kDone) return;
     std::vector<subject::LinkStatus> status;
     for (const LinkTarget& t : links_) status.push_back({t.target_rad - angle(t.joint), t.movements});
-    const auto strategy = sc_.person.link_selection == "fixed_order" ? subject::LinkSelection::kFixedOrder
-                                                                    : subject::LinkSelection::kLargestError;
+    const auto strategy = sc_.person.link_selection == scenario::LinkSelection::kFixedOrder ? subject::LinkSelection::kFixedOrder
+                                                                                            : subject::LinkSelection::kLargestError;
     auto choice = subject::choose_link(status, strategy, sc_.person.done_threshold * kDegToRad, 1);
     // Wrong selections and failed attempts cost movements; after twice as many movements as
     // links the person ends the trial (a real session would not go on for ever either).
@@ -342,18 +359,18 @@ class Trial {
   }
 
   // The person's true state for the oracle twins (the real decoders never see it).
-  int true_label(const std::string& family) {
+  int true_label(Family family) {
     const Time now = sim_.now();
-    if (family == "ssvep") {
+    if (family == Family::kSsvep) {
       if (activity_ != PersonActivity::kGazing || now < gaze_onset_ + Time::from_seconds_rounded(0.3)) return 0;
       return gazed_joint_ + 1;
     }
-    if (family == "mi") {
+    if (family == Family::kMi) {
       if (activity_ != PersonActivity::kImagining || now < mi_onset_ + Time::from_seconds_rounded(0.5)) return 0;
       return mi_label_;
     }
     // P300 / ErrP: present in the first window that contains an elicited ERP's peak.
-    const eeg::ErpKind kind = family == "errp" ? eeg::ErpKind::kErrP : eeg::ErpKind::kP300;
+    const eeg::ErpKind kind = family == Family::kErrp ? eeg::ErpKind::kErrP : eeg::ErpKind::kP300;
     for (auto it = pending_erps_.begin(); it != pending_erps_.end(); ++it) {
       if (it->kind == kind && it->peak <= now) {
         pending_erps_.erase(it);
@@ -364,21 +381,23 @@ class Trial {
   }
 
   void decode() {
-    std::string family;
+    // The one decoder the BCI listens to in this stage.
+    std::optional<Family> listened;
     switch (stage_) {
-      case Stage::kSelecting: family = "ssvep"; break;
-      case Stage::kDirection: family = "mi"; break;
+      case Stage::kSelecting: listened = Family::kSsvep; break;
+      case Stage::kDirection: listened = Family::kMi; break;
       case Stage::kMoving:
-        family = strategy_ == Strategy::kP300Reversal ? "p300" : strategy_ == Strategy::kMiErrp ? "errp" : "mi";
+        listened = strategy_ == Strategy::kP300Reversal ? Family::kP300 : strategy_ == Strategy::kMiErrp ? Family::kErrp : Family::kMi;
         break;
       default: break;
     }
     // Deadlines of the person's patience.
     if ((stage_ == Stage::kSelecting || stage_ == Stage::kDirection) && sim_.now() >= stage_deadline_) {
-      give_up(stage_ == Stage::kSelecting ? "no_selection" : "no_motion");
+      give_up(stage_ == Stage::kSelecting ? MovementEnd::kNoSelection : MovementEnd::kNoMotion);
       return;
     }
-    if (family.empty()) return;
+    if (!listened) return;
+    const Family family = *listened;
     const int truth = bank_.real(family) ? 0 : true_label(family);
     const auto d = bank_.decide(family, truth, oracle_rng_);
     if (!d) return;
@@ -390,9 +409,9 @@ class Trial {
     });
   }
 
-  void deliver(const std::string& family, int label) {
+  void deliver(Family family, int label) {
     const double t = now_s();
-    if (family == "ssvep" && stage_ == Stage::kSelecting) {
+    if (family == Family::kSsvep && stage_ == Stage::kSelecting) {
       consecutive_ = (label != 0 && label == last_label_) ? consecutive_ + 1 : (label != 0 ? 1 : 0);
       last_label_ = label;
       if (label != 0 && consecutive_ >= sc_.online.ssvep_consecutive) {
@@ -404,19 +423,19 @@ class Trial {
         activity_ = PersonActivity::kNone;
         select(label - 1);
       }
-    } else if (family == "mi" && stage_ == Stage::kDirection) {
+    } else if (family == Family::kMi && stage_ == Stage::kDirection) {
       consecutive_ = (label != 0 && label == last_label_) ? consecutive_ + 1 : (label != 0 ? 1 : 0);
       last_label_ = label;
       if (label != 0 && consecutive_ >= sc_.online.mi_consecutive) start_motion(t, label);
     } else if (stage_ == Stage::kMoving) {
-      if (family == "mi") {
+      if (family == Family::kMi) {
         if (label == 0) controller_->on_mi_rest(t);
         else controller_->on_mi_direction(t, rotation_of_mi(label));
         drain_controller_events();
       } else if (label == 1 && sim_.now() >= refractory_until_) {
         refractory_until_ = sim_.now() + Time::from_seconds_rounded(sc_.online.erp_refractory);
         detections_.push_back(t);
-        if (family == "p300") controller_->on_p300(t);
+        if (family == Family::kP300) controller_->on_p300(t);
         else controller_->on_errp(t);
         drain_controller_events();
       }
@@ -471,12 +490,12 @@ class Trial {
     }
   }
 
-  void give_up(const std::string& why) {
+  void give_up(MovementEnd why) {
     if (activity_ == PersonActivity::kGazing) generator_.stop_gaze(sim_.now());
     if (activity_ == PersonActivity::kImagining) generator_.stop_motor_imagery(sim_.now());
     activity_ = PersonActivity::kNone;
-    log_.record(sim_.now(), "person", "give_up", {subject_field(), trial_field(), movement_field(), {"reason", why}});
-    row().status = why;
+    row().status = MovementStatus{why, {}};
+    log_.record(sim_.now(), "person", "give_up", {subject_field(), trial_field(), movement_field(), {"reason", row().status.text()}});
     row().end_s = now_s();
     row().final_deg = angle(moving_joint_) * kRadToDeg;
     finish_row();
@@ -490,7 +509,7 @@ class Trial {
     if (!r.ok) {
       failed_ = true;
       log_.record(sim_.now(), "arm", "failure", {subject_field(), trial_field(), {"reason", r.reason}});
-      close_row("failed: " + r.reason);
+      close_row(MovementStatus::failed_with(r.reason));
       stage_ = Stage::kDone;
       sim_.stop();
     }
@@ -506,7 +525,7 @@ class Trial {
       voltages_[static_cast<std::size_t>(moving_joint_)] = 0.0;
       stage_ = Stage::kHolding;
       motion_end_s_ = now_s();
-      if (over_time && !controller_->finished()) row().status = "time_limit";
+      if (over_time && !controller_->finished()) row().status = MovementStatus{MovementEnd::kTimeLimit, {}};
       // Read the final error once the link has come to rest (settle_hold).
       sim_.schedule(sim_.now() + Time::from_seconds_rounded(sc_.task.settle_hold), Phase::control,
                     [this] { end_movement(row().status); });
@@ -563,7 +582,7 @@ class Trial {
 
   // Ends the open movement whatever its stage: with its metrics when the link moved, else as an
   // attempt without motion (an arm failure during selection, the trial's bound).
-  void close_row(const std::string& status) {
+  void close_row(const MovementStatus& status) {
     if (!row_open_) return;
     if (active_) {
       end_movement(status);
@@ -575,7 +594,7 @@ class Trial {
     finish_row();
   }
 
-  void end_movement(const std::string& status) {
+  void end_movement(MovementStatus status) {
     if (!active_) return;
     if (stage_ == Stage::kMoving) motion_end_s_ = now_s();
     MovementRow& r = row();
@@ -593,7 +612,7 @@ class Trial {
                                  .tolerance = sc_.task.tolerance_pct / 100.0};
       r.metrics = control::movement_metrics(trace_t_, trace_angle_, spec);
       // A movement the time limit stopped, or that failed, is unsuccessful (task.movement_time_limit).
-      if (status != "ok") r.metrics->success = false;
+      if (status.end != MovementEnd::kOk) r.metrics->success = false;
     }
     r.seen_crossings = static_cast<int>(seen_onsets_.size());
     r.unseen_crossings = perception_.unseen_crossings() + (perception_.crossing_pending() ? 1 : 0);
@@ -724,13 +743,13 @@ ControlAggregate aggregate(const std::vector<MovementRow>& rows) {
   control::DetectionAccounting det;
   int unseen = 0, seen = 0;
   for (const MovementRow& r : rows) {
-    if (r.status.rfind("failed", 0) == 0) ++failed;
+    if (r.status.failed()) ++failed;
     det.true_detections += r.detections.true_detections;
     det.false_detections += r.detections.false_detections;
     det.missed_crossings += r.detections.missed_crossings;
     seen += r.seen_crossings;
     unseen += r.unseen_crossings;
-    if (!r.metrics || r.status.rfind("failed", 0) == 0) continue;  // a failed movement's trace is cut short
+    if (!r.metrics || r.status.failed()) continue;  // a failed movement's trace is cut short
     ++counted;
     ess.push_back(r.metrics->ess_pct);
     overshoot.push_back(r.metrics->overshoot_pct);
@@ -788,7 +807,7 @@ std::string trials_csv(const std::vector<MovementRow>& rows) {
     std::snprintf(head, sizeof head, "%lld,%llu,%llu,%d,%d,%d,", static_cast<long long>(r.id), static_cast<unsigned long long>(r.subject),
                   static_cast<unsigned long long>(r.trial), r.index, r.link, r.intended_link);
     out += head;
-    out += csv_field(r.status) + "," + format_double("%.6g", r.decide_s) + "," + opt(r.selected_s) + "," + opt(r.motion_s) + "," +
+    out += csv_field(r.status.text()) + "," + format_double("%.6g", r.decide_s) + "," + opt(r.selected_s) + "," + opt(r.motion_s) + "," +
            format_double("%.6g", r.end_s) + "," + angle_text(r.start_deg) + "," + angle_text(r.target_deg) + "," + angle_text(r.final_deg) +
            "," + angle_text(r.target_deg - r.start_deg) + ",";
     if (m) {
@@ -818,7 +837,8 @@ std::string closed_loop_summary(const scenario::Scenario& sc, const ControlAggre
     return l + c + paper_text + "\n";
   };
   const auto count = static_cast<std::size_t>(sc.subjects.count), trials = static_cast<std::size_t>(sc.task.trials);
-  std::string out = "Closed loop (" + sc.controller.strategy + ", " + sc.online.source + " decoders, arm " + sc.arm.kind + "): " +
+  std::string out = "Closed loop (" + std::string(strategy_name(sc)) + ", " + std::string(scenario::to_string(sc.online.source)) +
+                    " decoders, arm " + sc.arm.kind + "): " +
                     count_of(count, "subject", "subjects") + " x " + count_of(trials, "trial", "trials") + ", " +
                     count_of(a.movements, "movement", "movements") + " (" + std::to_string(a.with_motion) + " in the means, " +
                     std::to_string(a.failed) + " failed, " + std::to_string(a.movements - a.with_motion - a.failed) + " without motion)\n";
@@ -842,8 +862,8 @@ std::string closed_loop_summary(const scenario::Scenario& sc, const ControlAggre
 
 ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& progress) {
   ExperimentOutput out;
-  const Strategy strategy = strategy_of(sc);
-  const std::vector<std::string> families = families_of(strategy);
+  const Strategy strategy = sc.controller.strategy;
+  const std::vector<Family> families = families_of(strategy);
   // The arm is built for every trial; a URDF or option the arm library refuses is bad input,
   // reported before anything runs (the URDF's own file:line:col is in the reason where it has one).
   if (auto probe = arm::make_arm_plant(to_arm_options(sc)); !probe) {
@@ -860,9 +880,9 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
     const auto index = static_cast<std::uint64_t>(sc.subjects.first + k);
     const eeg::SubjectProfile profile = eeg::draw_subject(to_population_params(sc.subjects), sc.subjects.population_seed, index);
     CalibratedDecoders real;
-    std::vector<std::string> real_families;
-    for (const std::string& f : families)
-      if (scenario::decoder_source(sc.online, f) != "oracle") real_families.push_back(f);  // real or reference
+    std::vector<Family> real_families;
+    for (const Family f : families)
+      if (scenario::decoder_source(sc.online, f) != scenario::DecoderSource::kOracle) real_families.push_back(f);  // real or reference
     if (!real_families.empty()) {
       report(progress, "calibrating subject " + std::to_string(index), done, total);
       real = calibrate_online_decoders(sc, index, real_families, sc.online.cache ? default_calibration_cache() : std::filesystem::path{});
@@ -887,10 +907,10 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
   ControlAggregate a = aggregate(all);
   const PaperFigures paper = paper_figures(strategy);
   out.metrics["experiment"] = "closed_loop";
-  out.metrics["strategy"] = sc.controller.strategy;
-  out.metrics["decoders"] = sc.online.source;
+  out.metrics["strategy"] = strategy_name(sc);
+  out.metrics["decoders"] = scenario::to_string(sc.online.source);
   ordered_json sources;
-  for (const std::string& f : families) sources[f] = scenario::decoder_source(sc.online, f);
+  for (const Family f : families) sources[std::string(scenario::to_string(f))] = scenario::to_string(scenario::decoder_source(sc.online, f));
   out.metrics["decoder_sources"] = sources;
   out.metrics["arm"] = sc.arm.kind;
   out.metrics["subjects"] = sc.subjects.count;

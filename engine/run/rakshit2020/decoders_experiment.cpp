@@ -61,7 +61,7 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Pro
   std::vector<FamilyTotals> families;
   for (const std::string& key : ev.decoders) {
     FamilyTotals t;
-    t.plan = decoder_family_plan(sc, key);
+    t.plan = decoder_family_plan(sc, scenario::decoder_family_named(key));
     t.classifier_ca = Eigen::MatrixXd::Zero(n_subjects, static_cast<Eigen::Index>(t.plan.classifiers.size()));
     t.variant_ca.resize(t.plan.csp_variants.size());
     t.variant_kappa.resize(t.plan.csp_variants.size());
@@ -269,7 +269,7 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Pro
   if (ev.compare_classifiers && n_subjects >= 2) {
     const char* table_names[] = {"XIV", "XV", "XVI"};
     for (FamilyTotals& t : families) {
-      const std::size_t idx = t.plan.key == "ssvep" ? 0 : (t.plan.key == "mi" ? 1 : 2);
+      const std::size_t idx = t.plan.family == scenario::DecoderFamily::kSsvep ? 0 : (t.plan.family == scenario::DecoderFamily::kMi ? 1 : 2);
       const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
       s += "\nTable " + std::string(table_names[idx]) + ": " + t.plan.key + " classifiers, CA % (rank) per subject\n  sub ";
       for (const auto& c : t.plan.classifiers) {
