@@ -3,5 +3,6 @@
 bcisim_library(bcisim_subject
   calibration_protocol.cpp
   crossing_perception.cpp
-  link_choice.cpp)
-target_link_libraries(bcisim_subject PUBLIC bcisim_kernel)
+  link_choice.cpp
+  link_task_person.cpp)
+target_link_libraries(bcisim_subject PUBLIC bcisim_eeg bcisim_kernel)

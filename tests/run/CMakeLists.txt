@@ -32,3 +32,4 @@ bcisim_test(metric_catalog_tests SOURCES metric_catalog_test.cpp LIBS bcisim_run
 bcisim_test(cli_conventions_tests SOURCES cli_conventions_test.cpp LIBS bcisim_run)
 target_compile_definitions(cli_conventions_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(cli_conventions_tests bcisim)
+add_subdirectory(rakshit2020)

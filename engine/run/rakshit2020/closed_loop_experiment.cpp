@@ -15,8 +15,9 @@
 #include "eeg_synth/subject_profile.hpp"
 #include "engine/kernel/simulator.hpp"
 #include "engine/kernel/units.hpp"
-#include "engine/run/csv.hpp"
+#include "engine/run/rakshit2020/bci_sequencer.hpp"
 #include "engine/run/rakshit2020/closed_loop_arm.hpp"
+#include "engine/run/rakshit2020/movement_record.hpp"
 #include "engine/run/decoding/online_decoding.hpp"
 #include "engine/run/scenario_mapping.hpp"
 #include "engine/run/text_format.hpp"
@@ -30,6 +31,7 @@
 #include "models/control/summary_statistics.hpp"
 #include "models/subject/crossing_perception.hpp"
 #include "models/subject/link_choice.hpp"
+#include "models/subject/link_task_person.hpp"
 
 namespace bcisim::run {
 namespace {
@@ -108,64 +110,24 @@ std::unique_ptr<control::LinkController> make_controller(const scenario::Scenari
   return nullptr;
 }
 
-// MI decoder labels (decoders/mi_decoder.hpp): 1 left hand, 2 right hand. Table III: RHMI turns
-// a link clockwise (increasing angle, control/rotation.hpp), LHMI counter-clockwise.
-constexpr int kMiLeft = 1;
-constexpr int kMiRight = 2;
+// Table III: RHMI turns a link clockwise (increasing angle, control/rotation.hpp), LHMI
+// counter-clockwise (MI labels: models/subject/link_task_person.hpp).
 control::Rotation rotation_of_mi(int label) {
-  return label == kMiRight ? control::Rotation::kClockwise : control::Rotation::kCounterClockwise;
+  return label == subject::kMiRight ? control::Rotation::kClockwise : control::Rotation::kCounterClockwise;
 }
-int mi_label_for_error(double error_rad) { return error_rad > 0 ? kMiRight : kMiLeft; }
 
-// One link movement, as written to trials.csv.
-// How a movement ended; a failure carries its reason (trials.csv: "failed: <reason>").
-enum class MovementEnd { kOk, kNoSelection, kNoMotion, kTimeLimit, kFailed };
-struct MovementStatus {
-  MovementEnd end = MovementEnd::kOk;
-  std::string failure;  // kFailed: why (a joint limit, a solver failure)
-
-  static MovementStatus failed_with(std::string reason) { return {MovementEnd::kFailed, std::move(reason)}; }
-  bool failed() const { return end == MovementEnd::kFailed; }
-  std::string text() const {
-    switch (end) {
-      case MovementEnd::kOk: return "ok";
-      case MovementEnd::kNoSelection: return "no_selection";
-      case MovementEnd::kNoMotion: return "no_motion";
-      case MovementEnd::kTimeLimit: return "time_limit";
-      case MovementEnd::kFailed: return "failed: " + failure;
-    }
-    return "?";
-  }
-};
-
-struct MovementRow {
-  std::uint64_t subject = 0;
-  std::uint64_t trial = 0;
-  std::int64_t id = 0;           // movement number in the run
-  int index = 0;                 // movement number in the trial
-  int link = 0;                  // 1-based link moved
-  int intended_link = 0;         // the link the person wanted (SSVEP may select another)
-  MovementStatus status;
-  double decide_s = 0.0;         // the person decides on the link
-  std::optional<double> selected_s, motion_s;
-  double end_s = 0.0;
-  double start_deg = 0.0, target_deg = 0.0, final_deg = 0.0;
-  std::optional<control::MovementMetrics> metrics;
-  int seen_crossings = 0, unseen_crossings = 0;
-  control::DetectionAccounting detections;
-  int reversals = 0;
-  bool counted() const { return metrics.has_value(); }
-};
-
-// One trial of one subject: the whole loop on one kernel::Simulator.
+// One trial of one subject: the whole loop on one kernel::Simulator. The parts with their own
+// state and tests are the person (models/subject/link_task_person.hpp), the BCI's stage machine
+// (bci_sequencer.hpp), the controller (models/control) and the movement record
+// (movement_record.hpp); this class wires them to the EEG generator, the decoders and the arm,
+// schedules their events and writes the event log.
 class Trial {
  public:
-  Trial(const scenario::Scenario& sc, Strategy strategy, std::uint64_t subject, std::uint64_t trial,
-        const eeg::SubjectProfile& profile, const CalibratedDecoders* real, kernel::EventLog& log, std::string* trace,
-        std::int64_t movement_base)
+  Trial(const scenario::Scenario& sc, std::uint64_t subject, std::uint64_t trial, const eeg::SubjectProfile& profile,
+        const CalibratedDecoders* real, kernel::EventLog& log, std::string* trace, std::int64_t movement_base)
       : sc_(sc),
         movement_base_(movement_base),
-        strategy_(strategy),
+        strategy_(sc.controller.strategy),
         subject_(subject),
         trial_(trial),
         log_(log),
@@ -173,9 +135,14 @@ class Trial {
         montage_(eeg::make_montage(sc.eeg.channels)),
         generator_(montage_, sc.eeg.sampling_rate, profile, eeg::GeneratorKey{.seed = sc.seed, .subject = subject, .trial = trial},
                    to_generator_options(sc.eeg)),
-        bank_(sc, families_of(strategy), real),
+        person_(generator_),
+        bci_(BciSequencer::Options{.ssvep_consecutive = static_cast<int>(sc.online.ssvep_consecutive),
+                                   .mi_consecutive = static_cast<int>(sc.online.mi_consecutive),
+                                   .erp_refractory = Time::from_seconds_rounded(sc.online.erp_refractory),
+                                   .moving_decoder = moving_decoder(sc.controller.strategy)}),
+        bank_(sc, families_of(strategy_), real),
         oracle_rng_(kernel::StreamKey{.seed = sc.seed, .subject = subject, .trial = trial, .path = "online/oracle"}),
-        controller_(make_controller(sc, strategy)),
+        controller_(make_controller(sc, strategy_)),
         perception_(subject::PerceptionOptions{.threshold_rad = sc.person.perceptual_threshold * kDegToRad,
                                                .delay_s = sc.person.perceptual_delay}),
         arm_(make_closed_loop_arm(sc)) {
@@ -207,8 +174,8 @@ class Trial {
   }
 
  private:
-  enum class Stage { kIdle, kSelecting, kDirection, kMoving, kHolding, kDone };
-  enum class PersonActivity { kNone, kGazing, kImagining, kWatching };
+  using Stage = BciSequencer::Stage;
+  using Activity = subject::LinkTaskPerson::Activity;
 
   struct LinkTarget {
     int joint = 0;          // 0-based driven joint
@@ -216,6 +183,11 @@ class Trial {
     double target_rad = 0.0;
     int movements = 0;
   };
+
+  // While the link moves the BCI listens to the P300 (proposed), the ErrP (MI+ErrP) or MI (MI only).
+  static Family moving_decoder(Strategy s) {
+    return s == Strategy::kP300Reversal ? Family::kP300 : s == Strategy::kMiErrp ? Family::kErrp : Family::kMi;
+  }
 
   // ---- set-up -------------------------------------------------------------------------------
   void draw_targets() {
@@ -250,9 +222,19 @@ class Trial {
     return nullptr;
   }
 
+  // Events of the current BCI stage (a decision being delivered, the person's reaction to a
+  // selection): cancelled when the stage ends, so that nothing of an earlier stage arrives late.
+  void schedule_for_stage(Time at, Phase phase, kernel::Simulator::Action action) {
+    stage_events_.push_back(sim_.schedule(at, phase, std::move(action)));
+  }
+  void cancel_stage_events() {
+    for (const kernel::EventId id : stage_events_) sim_.cancel(id);
+    stage_events_.clear();
+  }
+
   // ---- the person ---------------------------------------------------------------------------
   void person_decides() {
-    if (stage_ == Stage::kDone) return;
+    if (bci_.stage() == Stage::kDone) return;
     std::vector<subject::LinkStatus> status;
     for (const LinkTarget& t : links_) status.push_back({t.target_rad - angle(t.joint), t.movements});
     const auto strategy = sc_.person.link_selection == scenario::LinkSelection::kFixedOrder ? subject::LinkSelection::kFixedOrder
@@ -262,7 +244,7 @@ class Trial {
     // links the person ends the trial (a real session would not go on for ever either).
     if (rows_.size() >= 2 * links_.size()) choice.reset();
     if (!choice) {
-      stage_ = Stage::kDone;
+      bci_.done();
       log_.record(sim_.now(), "person", "done", {subject_field(), trial_field()});
       sim_.stop();
       return;
@@ -277,14 +259,9 @@ class Trial {
       const Time at = sim_.now() + Time::from_seconds_rounded(sc_.person.gaze_shift);
       const double f = sc_.calibration.ssvep_frequencies.at(static_cast<std::size_t>(t.joint));
       sim_.schedule(at, Phase::perception, [this, f] {
-        generator_.start_gaze(f, sim_.now());
-        activity_ = PersonActivity::kGazing;
-        gaze_onset_ = sim_.now();
-        gazed_joint_ = links_[static_cast<std::size_t>(intended_)].joint;
+        person_.gaze_at(f, links_[static_cast<std::size_t>(intended_)].joint, sim_.now());
         log_.record(sim_.now(), "person", "gaze_start", {subject_field(), trial_field(), movement_field(), {"frequency_hz", f}});
-        stage_ = Stage::kSelecting;
-        consecutive_ = 0;
-        stage_deadline_ = sim_.now() + Time::from_seconds_rounded(sc_.person.gaze_timeout);
+        bci_.start_selecting(sim_.now() + Time::from_seconds_rounded(sc_.person.gaze_timeout));
       });
     } else {
       // The baselines' fixed order: the link is active at once (their ref. [14]); the person
@@ -294,23 +271,19 @@ class Trial {
   }
 
   void start_imagining() {
-    if (stage_ != Stage::kDirection) return;  // the BCI gave up (or moved on) meanwhile
+    if (bci_.stage() != Stage::kDirection) return;  // the BCI gave up (or moved on) meanwhile
     const LinkTarget* t = target_of_joint(moving_joint_);
     if (t == nullptr) return;  // a link without a target: the person does not move it
     const double error = t->target_rad - angle(moving_joint_);
     if (std::abs(error) < sc_.person.done_threshold * kDegToRad) return;  // already there
-    mi_label_ = mi_label_for_error(error);
-    generator_.start_motor_imagery(mi_label_ == kMiRight ? eeg::MotorImagery::kRightHand : eeg::MotorImagery::kLeftHand, sim_.now());
-    activity_ = PersonActivity::kImagining;
-    mi_onset_ = sim_.now();
+    const int side = error > 0 ? subject::kMiRight : subject::kMiLeft;
+    person_.imagine(side, sim_.now());
     log_.record(sim_.now(), "person", "mi_start",
-                {subject_field(), trial_field(), movement_field(), {"side", std::string(mi_label_ == kMiRight ? "right" : "left")}});
+                {subject_field(), trial_field(), movement_field(), {"side", std::string(side == subject::kMiRight ? "right" : "left")}});
   }
 
   void stop_imagining() {
-    if (activity_ != PersonActivity::kImagining) return;
-    generator_.stop_motor_imagery(sim_.now());
-    activity_ = PersonActivity::kWatching;
+    if (!person_.stop_imagining(sim_.now())) return;
     log_.record(sim_.now(), "person", "mi_stop", {subject_field(), trial_field(), movement_field()});
   }
 
@@ -335,8 +308,7 @@ class Trial {
   void elicit_erps(std::int64_t movement) {
     for (const std::string& name : sc_.person.crossing_erps) {
       const eeg::ErpKind kind = name == "errp" ? eeg::ErpKind::kErrP : eeg::ErpKind::kP300;
-      const eeg::ErpDraw d = generator_.emit_erp(kind, sim_.now());
-      if (d.elicited && row_open_ && movement == movement_id()) pending_erps_.push_back(d);
+      const eeg::ErpDraw d = person_.react(kind, sim_.now(), row_open_ && movement == movement_id());
       log_.record(sim_.now(), "brain", "erp",
                   {subject_field(), trial_field(), movement_field(), {"erp", name}, {"elicited", d.elicited},
                    {"latency_s", d.latency_s}, {"amplitude_uv", d.amplitude_uv}});
@@ -361,39 +333,17 @@ class Trial {
   // The person's true state for the oracle twins (the real decoders never see it).
   int true_label(Family family) {
     const Time now = sim_.now();
-    if (family == Family::kSsvep) {
-      if (activity_ != PersonActivity::kGazing || now < gaze_onset_ + Time::from_seconds_rounded(0.3)) return 0;
-      return gazed_joint_ + 1;
-    }
-    if (family == Family::kMi) {
-      if (activity_ != PersonActivity::kImagining || now < mi_onset_ + Time::from_seconds_rounded(0.5)) return 0;
-      return mi_label_;
-    }
+    if (family == Family::kSsvep) return person_.ssvep_truth(now);
+    if (family == Family::kMi) return person_.mi_truth(now);
     // P300 / ErrP: present in the first window that contains an elicited ERP's peak.
-    const eeg::ErpKind kind = family == Family::kErrp ? eeg::ErpKind::kErrP : eeg::ErpKind::kP300;
-    for (auto it = pending_erps_.begin(); it != pending_erps_.end(); ++it) {
-      if (it->kind == kind && it->peak <= now) {
-        pending_erps_.erase(it);
-        return 1;
-      }
-    }
-    return 0;
+    return person_.take_erp_truth(family == Family::kErrp ? eeg::ErpKind::kErrP : eeg::ErpKind::kP300, now);
   }
 
   void decode() {
-    // The one decoder the BCI listens to in this stage.
-    std::optional<Family> listened;
-    switch (stage_) {
-      case Stage::kSelecting: listened = Family::kSsvep; break;
-      case Stage::kDirection: listened = Family::kMi; break;
-      case Stage::kMoving:
-        listened = strategy_ == Strategy::kP300Reversal ? Family::kP300 : strategy_ == Strategy::kMiErrp ? Family::kErrp : Family::kMi;
-        break;
-      default: break;
-    }
+    const std::optional<Family> listened = bci_.listened();
     // Deadlines of the person's patience.
-    if ((stage_ == Stage::kSelecting || stage_ == Stage::kDirection) && sim_.now() >= stage_deadline_) {
-      give_up(stage_ == Stage::kSelecting ? MovementEnd::kNoSelection : MovementEnd::kNoMotion);
+    if (bci_.patience_over(sim_.now())) {
+      give_up(bci_.stage() == Stage::kSelecting ? MovementEnd::kNoSelection : MovementEnd::kNoMotion);
       return;
     }
     if (!listened) return;
@@ -403,42 +353,38 @@ class Trial {
     if (!d) return;
     const Time at = sim_.now() + Time::from_seconds_rounded(d->delay_s);
     const int label = d->decision.label;
-    const int generation = generation_;
-    sim_.schedule(at, Phase::decode, [this, family, label, generation] {
-      if (generation == generation_) deliver(family, label);
-    });
+    schedule_for_stage(at, Phase::decode, [this, family, label] { deliver(family, label); });
   }
 
   void deliver(Family family, int label) {
     const double t = now_s();
-    if (family == Family::kSsvep && stage_ == Stage::kSelecting) {
-      consecutive_ = (label != 0 && label == last_label_) ? consecutive_ + 1 : (label != 0 ? 1 : 0);
-      last_label_ = label;
-      if (label != 0 && consecutive_ >= sc_.online.ssvep_consecutive) {
+    using Kind = BciSequencer::Action::Kind;
+    const BciSequencer::Action a = bci_.deliver(family, label, sim_.now());
+    switch (a.kind) {
+      case Kind::kSelect:
         log_.record(sim_.now(), "bci", "selection",
-                    {subject_field(), trial_field(), movement_field(), {"link", static_cast<std::int64_t>(label)},
+                    {subject_field(), trial_field(), movement_field(), {"link", static_cast<std::int64_t>(a.label)},
                      {"intended", static_cast<std::int64_t>(links_[static_cast<std::size_t>(intended_)].joint + 1)}});
         // The person sees the highlight (Section V.B) and stops gazing.
-        generator_.stop_gaze(sim_.now());
-        activity_ = PersonActivity::kNone;
-        select(label - 1);
-      }
-    } else if (family == Family::kMi && stage_ == Stage::kDirection) {
-      consecutive_ = (label != 0 && label == last_label_) ? consecutive_ + 1 : (label != 0 ? 1 : 0);
-      last_label_ = label;
-      if (label != 0 && consecutive_ >= sc_.online.mi_consecutive) start_motion(t, label);
-    } else if (stage_ == Stage::kMoving) {
-      if (family == Family::kMi) {
-        if (label == 0) controller_->on_mi_rest(t);
-        else controller_->on_mi_direction(t, rotation_of_mi(label));
+        person_.stop_gazing(sim_.now());
+        select(a.label - 1);
+        break;
+      case Kind::kStartMotion: start_motion(t, a.label); break;
+      case Kind::kMiRest:
+        controller_->on_mi_rest(t);
         drain_controller_events();
-      } else if (label == 1 && sim_.now() >= refractory_until_) {
-        refractory_until_ = sim_.now() + Time::from_seconds_rounded(sc_.online.erp_refractory);
+        break;
+      case Kind::kMiDirection:
+        controller_->on_mi_direction(t, rotation_of_mi(a.label));
+        drain_controller_events();
+        break;
+      case Kind::kErpDetected:
         detections_.push_back(t);
         if (family == Family::kP300) controller_->on_p300(t);
         else controller_->on_errp(t);
         drain_controller_events();
-      }
+        break;
+      case Kind::kNone: break;
     }
   }
 
@@ -456,23 +402,17 @@ class Trial {
     const LinkTarget* t = target_of_joint(joint);
     row().start_deg = angle(joint) * kRadToDeg;
     row().target_deg = (t != nullptr ? t->target_rad : angle(joint)) * kRadToDeg;
-    stage_ = Stage::kDirection;
-    consecutive_ = 0;
-    last_label_ = 0;
-    ++generation_;
-    stage_deadline_ = sim_.now() + Time::from_seconds_rounded(sc_.person.selection_reaction + sc_.person.mi_timeout);
+    cancel_stage_events();
+    bci_.start_direction(sim_.now() + Time::from_seconds_rounded(sc_.person.selection_reaction + sc_.person.mi_timeout));
     controller_->begin_movement(now_s(), angle(joint));
     drain_controller_events();
-    const int generation = generation_;
-    sim_.schedule(sim_.now() + Time::from_seconds_rounded(sc_.person.selection_reaction), Phase::perception,
-                  [this, generation] {
-                    if (generation == generation_) start_imagining();
-                  });
+    schedule_for_stage(sim_.now() + Time::from_seconds_rounded(sc_.person.selection_reaction), Phase::perception,
+                       [this] { start_imagining(); });
   }
 
   void start_motion(double t, int label) {
-    stage_ = Stage::kMoving;
-    ++generation_;
+    bci_.start_moving();
+    cancel_stage_events();
     active_ = true;
     motion_started_ = true;
     row().motion_s = t;
@@ -491,9 +431,7 @@ class Trial {
   }
 
   void give_up(MovementEnd why) {
-    if (activity_ == PersonActivity::kGazing) generator_.stop_gaze(sim_.now());
-    if (activity_ == PersonActivity::kImagining) generator_.stop_motor_imagery(sim_.now());
-    activity_ = PersonActivity::kNone;
+    person_.give_up(sim_.now());
     row().status = MovementStatus{why, {}};
     log_.record(sim_.now(), "person", "give_up", {subject_field(), trial_field(), movement_field(), {"reason", row().status.text()}});
     row().end_s = now_s();
@@ -510,20 +448,20 @@ class Trial {
       failed_ = true;
       log_.record(sim_.now(), "arm", "failure", {subject_field(), trial_field(), {"reason", r.reason}});
       close_row(MovementStatus::failed_with(r.reason));
-      stage_ = Stage::kDone;
+      bci_.done();
       sim_.stop();
     }
   }
 
   void control() {
-    if (!active_ || stage_ != Stage::kMoving) return;
+    if (!active_ || bci_.stage() != Stage::kMoving) return;
     const double v = controller_->voltage_v(now_s(), angle(moving_joint_));
     voltages_[static_cast<std::size_t>(moving_joint_)] = v;
     drain_controller_events();
     const bool over_time = row().motion_s && now_s() - *row().motion_s >= sc_.task.movement_time_limit;
     if (controller_->finished() || over_time) {
       voltages_[static_cast<std::size_t>(moving_joint_)] = 0.0;
-      stage_ = Stage::kHolding;
+      bci_.start_holding();
       motion_end_s_ = now_s();
       if (over_time && !controller_->finished()) row().status = MovementStatus{MovementEnd::kTimeLimit, {}};
       // Read the final error once the link has come to rest (settle_hold).
@@ -535,8 +473,8 @@ class Trial {
   void sample() {
     if (!active_) return;
     const double a = angle(moving_joint_);
-    trace_t_.push_back(now_s());
-    trace_angle_.push_back(a);
+    samples_.t_s.push_back(now_s());
+    samples_.angle_rad.push_back(a);
     if (trace_ != nullptr && (sim_.now().ns() % trace_every_.ns()) == 0) {
       char line[160];
       std::snprintf(line, sizeof line, "%.6f,%lld,%llu,%llu,%d,%.9g,%.9g,%.9g\n", now_s(), static_cast<long long>(movement_id()),
@@ -573,11 +511,10 @@ class Trial {
     rows_.push_back(r);
     row_open_ = true;
     moving_joint_ = joint;
-    trace_t_.clear();
-    trace_angle_.clear();
+    samples_.clear();
     seen_onsets_.clear();
     detections_.clear();
-    pending_erps_.clear();
+    person_.forget_erps();
   }
 
   // Ends the open movement whatever its stage: with its metrics when the link moved, else as an
@@ -596,24 +533,14 @@ class Trial {
 
   void end_movement(MovementStatus status) {
     if (!active_) return;
-    if (stage_ == Stage::kMoving) motion_end_s_ = now_s();
+    if (bci_.stage() == Stage::kMoving) motion_end_s_ = now_s();
     MovementRow& r = row();
     r.status = status;
     r.end_s = now_s();
     r.final_deg = angle(moving_joint_) * kRadToDeg;
     voltages_[static_cast<std::size_t>(moving_joint_)] = 0.0;
     arm_->set_braked(static_cast<std::size_t>(moving_joint_), true);
-    const double move_deg = r.target_deg - r.start_deg;
-    if (std::abs(move_deg) > 1e-9 && r.motion_s && !trace_t_.empty() && trace_t_.back() >= *r.motion_s) {
-      control::MovementSpec spec{.start_angle_rad = r.start_deg * kDegToRad,
-                                 .target_angle_rad = r.target_deg * kDegToRad,
-                                 .start_time_s = *r.motion_s,
-                                 .time_limit_s = sc_.task.movement_time_limit,
-                                 .tolerance = sc_.task.tolerance_pct / 100.0};
-      r.metrics = control::movement_metrics(trace_t_, trace_angle_, spec);
-      // A movement the time limit stopped, or that failed, is unsuccessful (task.movement_time_limit).
-      if (status.end != MovementEnd::kOk) r.metrics->success = false;
-    }
+    compute_movement_metrics(r, samples_, sc_.task);
     r.seen_crossings = static_cast<int>(seen_onsets_.size());
     r.unseen_crossings = perception_.unseen_crossings() + (perception_.crossing_pending() ? 1 : 0);
     if (strategy_ != Strategy::kMiOnly) {  // MI only listens to no ERP decoder: nothing to account
@@ -646,10 +573,10 @@ class Trial {
 
   void finish_row() {
     row_open_ = false;
-    ++generation_;
-    stage_ = Stage::kIdle;
-    if (activity_ == PersonActivity::kImagining) stop_imagining();
-    activity_ = PersonActivity::kNone;
+    cancel_stage_events();
+    bci_.idle();
+    if (person_.activity() == Activity::kImagining) stop_imagining();
+    person_.rest();
   }
 
   void next_decision() {
@@ -665,6 +592,8 @@ class Trial {
   std::string* trace_;
   eeg::Montage montage_;
   eeg::EegGenerator generator_;
+  subject::LinkTaskPerson person_;
+  BciSequencer bci_;
   OnlineDecoderBank bank_;
   kernel::RandomStream oracle_rng_;
   std::unique_ptr<control::LinkController> controller_;
@@ -677,152 +606,14 @@ class Trial {
   std::vector<LinkTarget> links_;
   std::vector<double> voltages_;
   std::vector<MovementRow> rows_;
-  Stage stage_ = Stage::kIdle;
-  PersonActivity activity_ = PersonActivity::kNone;
+  std::vector<kernel::EventId> stage_events_;
   int intended_ = 0;
   int moving_joint_ = 0;
-  int gazed_joint_ = 0;
-  int mi_label_ = 0;
-  Time gaze_onset_, mi_onset_, stage_deadline_, refractory_until_;
-  int consecutive_ = 0, last_label_ = 0;
-  int generation_ = 0;  // decisions of an earlier stage are dropped on delivery
   double motion_end_s_ = 0.0;  // when the controller stopped the link (or the time limit)
   bool active_ = false, motion_started_ = false, failed_ = false, row_open_ = false;
-  std::vector<double> trace_t_, trace_angle_;
+  MovementSamples samples_;
   std::vector<double> seen_onsets_, detections_;
-  std::vector<eeg::ErpDraw> pending_erps_;
 };
-
-// ---- output ---------------------------------------------------------------------------------
-// The median beside the mean: one link that runs away (a missed ERP) moves a mean of per-cent
-// errors far more than it moves the typical movement.
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-ordered_json summary_json(const std::optional<control::Summary>& s, const std::vector<double>& values) {
-  if (!s) return nullptr;
-  ordered_json j;
-  j["mean"] = s->mean;
-  j["sd"] = s->sd;
-  j["ci95"] = s->ci95_half_width ? ordered_json(*s->ci95_half_width) : ordered_json(nullptr);
-  j["n"] = s->n;
-  j["median"] = median(values);
-  return j;
-}
-
-// One statistic of the printed summary: mean and median over its n movements (absent when n = 0).
-struct SummaryStat {
-  std::optional<double> mean, median;
-  std::size_t n = 0;
-};
-
-struct ControlAggregate {
-  ordered_json json;
-  SummaryStat ess, overshoot, settling;
-  double success = 0;
-  std::size_t movements = 0, with_motion = 0, failed = 0;
-};
-
-SummaryStat summary_stat(const std::optional<control::Summary>& s, const std::vector<double>& values) {
-  SummaryStat out;
-  out.n = values.size();
-  if (s && !values.empty()) {
-    out.mean = s->mean;
-    out.median = median(values);
-  }
-  return out;
-}
-
-ControlAggregate aggregate(const std::vector<MovementRow>& rows) {
-  std::vector<double> ess, overshoot;
-  std::vector<std::optional<double>> settling;
-  std::size_t successes = 0, failed = 0, counted = 0;
-  control::DetectionAccounting det;
-  int unseen = 0, seen = 0;
-  for (const MovementRow& r : rows) {
-    if (r.status.failed()) ++failed;
-    det.true_detections += r.detections.true_detections;
-    det.false_detections += r.detections.false_detections;
-    det.missed_crossings += r.detections.missed_crossings;
-    seen += r.seen_crossings;
-    unseen += r.unseen_crossings;
-    if (!r.metrics || r.status.failed()) continue;  // a failed movement's trace is cut short
-    ++counted;
-    ess.push_back(r.metrics->ess_pct);
-    overshoot.push_back(r.metrics->overshoot_pct);
-    settling.push_back(r.metrics->settling_s);
-    if (r.metrics->success) ++successes;
-  }
-  ControlAggregate a;
-  const auto s_ess = control::summarize(ess);
-  const auto s_os = control::summarize(overshoot);
-  const auto s_ts = control::summarize_present(settling);
-  std::vector<double> settled;
-  for (const auto& t : settling)
-    if (t) settled.push_back(*t);
-  a.json["ess_pct"] = summary_json(s_ess, ess);
-  a.json["overshoot_pct"] = summary_json(s_os, overshoot);
-  a.json["settling_s"] = summary_json(s_ts.summary, settled);
-  a.json["never_settled"] = s_ts.excluded;
-  // Success over every movement the person attempted (no selection / no motion count as failures).
-  a.json["success_pct"] = rows.empty() ? 0.0 : 100.0 * static_cast<double>(successes) / static_cast<double>(rows.size());
-  a.json["movements"] = rows.size();
-  a.json["movements_with_motion"] = counted;
-  a.json["failed"] = failed;
-  a.json["crossings_seen"] = seen;
-  a.json["crossings_unseen"] = unseen;
-  a.json["detections_true"] = det.true_detections;
-  a.json["detections_false"] = det.false_detections;
-  a.json["crossings_missed"] = det.missed_crossings;
-  a.ess = summary_stat(s_ess, ess);
-  a.overshoot = summary_stat(s_os, overshoot);
-  a.settling = summary_stat(s_ts.summary, settled);
-  a.success = a.json["success_pct"].get<double>();
-  a.movements = rows.size();
-  a.with_motion = counted;
-  a.failed = failed;
-  return a;
-}
-
-std::string opt(const std::optional<double>& v, const char* fmt = "%.6g") { return v ? format_double(fmt, *v) : std::string(); }
-
-// An angle for trials.csv, deg: rounded to 1e-6 deg (the arm's angles are exact to about 1e-8 deg
-// at the closed loop's CVODE tolerances), so a link at rest at 0 prints 0, not -2.94748e-10.
-std::string angle_text(double deg) {
-  const double rounded = std::round(deg * 1e6) / 1e6 + 0.0;  // + 0.0: no "-0"
-  return format_double("%.10g", rounded);
-}
-
-std::string trials_csv(const std::vector<MovementRow>& rows) {
-  std::string out =
-      "movement,subject,trial,index,link,intended_link,status,decide_s,selected_s,motion_s,end_s,start_deg,target_deg,final_deg,"
-      "move_deg,ess_pct,overshoot_pct,settling_s,success,crossings,crossings_seen,crossings_unseen,detections_true,"
-      "detections_false,crossings_missed,reversals,duration_s\n";
-  for (const MovementRow& r : rows) {
-    const auto& m = r.metrics;
-    char head[128];
-    std::snprintf(head, sizeof head, "%lld,%llu,%llu,%d,%d,%d,", static_cast<long long>(r.id), static_cast<unsigned long long>(r.subject),
-                  static_cast<unsigned long long>(r.trial), r.index, r.link, r.intended_link);
-    out += head;
-    out += csv_field(r.status.text()) + "," + format_double("%.6g", r.decide_s) + "," + opt(r.selected_s) + "," + opt(r.motion_s) + "," +
-           format_double("%.6g", r.end_s) + "," + angle_text(r.start_deg) + "," + angle_text(r.target_deg) + "," + angle_text(r.final_deg) +
-           "," + angle_text(r.target_deg - r.start_deg) + ",";
-    if (m) {
-      out += format_double("%.6g", m->ess_pct) + "," + format_double("%.6g", m->overshoot_pct) + "," + opt(m->settling_s) + "," +
-             (m->success ? "1" : "0") + "," + std::to_string(m->crossing_count()) + ",";
-    } else {
-      out += ",,,0,0,";
-    }
-    out += std::to_string(r.seen_crossings) + "," + std::to_string(r.unseen_crossings) + "," +
-           std::to_string(r.detections.true_detections) + "," + std::to_string(r.detections.false_detections) + "," +
-           std::to_string(r.detections.missed_crossings) + "," + std::to_string(r.reversals) + "," +
-           (m ? format_double("%.6g", m->duration_s) : std::string()) + "\n";
-  }
-  return out;
-}
 
 // The Table IX summary printed by `bcisim run`. A statistic over no movement is "n/a", never a
 // number that looks like a perfect result; every mean and median states its n.
@@ -890,8 +681,8 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
     std::vector<MovementRow> rows;
     for (std::int64_t trial = 0; trial < sc.task.trials; ++trial) {
       report(progress, "subject " + std::to_string(index) + " trial " + std::to_string(trial), done, total);
-      Trial t(sc, strategy, index, static_cast<std::uint64_t>(trial), profile, &real,
-              out.events, trace_ptr, static_cast<std::int64_t>(all.size() + rows.size()));
+      Trial t(sc, index, static_cast<std::uint64_t>(trial), profile, &real, out.events, trace_ptr,
+              static_cast<std::int64_t>(all.size() + rows.size()));
       auto r = t.run();
       rows.insert(rows.end(), r.begin(), r.end());
       ++done;
