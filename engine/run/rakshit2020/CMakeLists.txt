@@ -10,6 +10,7 @@ bcisim_library(bcisim_rakshit2020
   closed_loop_arm.cpp
   bci_sequencer.cpp
   movement_record.cpp
+  closed_loop_trial.cpp
   closed_loop_experiment.cpp
   experiments.cpp)
 target_link_libraries(bcisim_rakshit2020 PUBLIC bcisim_run bcisim_run_decoding bcisim_control bcisim_arm bcisim_plant)
