@@ -48,6 +48,253 @@ struct FamilyTotals {
   double time_s = 0.0;
 };
 
+// One trials.csv row per subject, decoder and evaluation.
+class TrialsCsv {
+ public:
+  TrialsCsv() : text_("subject,decoder,evaluation,ca_pct,ca_fold_sd,kappa,tpr,fpr\n") {}
+  void add(std::uint64_t subject, const std::string& decoder, const std::string& evaluation, const EvaluationResult& r) {
+    // The evaluation's name may hold a comma ("reference:CSP + LDA, whole window"): quoted.
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, ",%.6g,%.6g,%.6g,%.6g,%.6g\n", r.ca_percent, r.ca_fold_sd, r.kappa, r.tpr, r.fpr);
+    text_ += std::to_string(subject) + "," + csv_field(decoder) + "," + csv_field(evaluation) + numbers;
+  }
+  std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
+
+std::vector<FamilyTotals> plan_families(const scenario::Scenario& sc) {
+  const auto n_subjects = static_cast<Eigen::Index>(sc.subjects.count);
+  std::vector<FamilyTotals> families;
+  for (const std::string& key : sc.evaluation.decoders) {
+    FamilyTotals t;
+    t.plan = decoder_family_plan(sc, scenario::decoder_family_named(key));
+    t.classifier_ca = Eigen::MatrixXd::Zero(n_subjects, static_cast<Eigen::Index>(t.plan.classifiers.size()));
+    t.variant_ca.resize(t.plan.csp_variants.size());
+    t.variant_kappa.resize(t.plan.csp_variants.size());
+    for (auto* v : {&t.reference_ca, &t.reference_kappa, &t.reference_tpr, &t.reference_fpr}) v->resize(t.plan.references.size());
+    t.time_s = t.plan.configured()->processing_time_s();
+    families.push_back(std::move(t));
+  }
+  return families;
+}
+
+// Every evaluation of one family on one subject's calibration recording (Tables V, IV, XIV-XVI
+// and the reference methods), each on its own random stream.
+void evaluate_subject(const scenario::Scenario& sc, const CalibrationRecording& rec, std::uint64_t subject, Eigen::Index si,
+                      FamilyTotals& t, TrialsCsv& csv) {
+  const auto& ev = sc.evaluation;
+  const int repetitions = static_cast<int>(sc.calibration.repetitions);
+  const int instances = static_cast<int>(ev.instances);
+  const auto decoder = t.plan.configured();
+  const Eigen::MatrixXd pre = decoders::preprocess_offline(decoder->preprocess(), rec.data, rec.channels, rec.fs_hz);
+  const std::vector<decoders::Epoch> epochs = calibration_epochs(rec.session, pre, rec.fs_hz, sc.calibration.ssvep_frequencies, t.plan.epochs);
+  auto stream = [&](const std::string& what) {
+    return kernel::RandomStream(kernel::StreamKey{.seed = sc.seed, .subject = subject, .path = "evaluate/" + t.plan.key + "/" + what});
+  };
+  auto rng = stream("instances");
+  const EvaluationResult main = evaluate_by_instances(t.plan.configured, epochs, instances, repetitions, rng);
+  csv.add(subject, t.plan.key, "instances", main);
+  ordered_json sj;
+  sj["subject"] = subject;
+  sj["epochs"] = epochs.size();
+  const ordered_json main_json = result_json(main);
+  for (const auto& [k, v] : main_json.items()) sj[k] = v;
+  sj["fold_ca"] = main.fold_ca_percent;
+  t.ca.push_back(main.ca_percent);
+  t.ca_sd.push_back(main.ca_fold_sd);
+  t.tpr.push_back(main.tpr);
+  t.fpr.push_back(main.fpr);
+  t.kappa.push_back(main.kappa);
+  if (ev.k_folds >= 2) {
+    auto krng = stream("k_fold");
+    const EvaluationResult kf = evaluate_k_fold(t.plan.configured, epochs, static_cast<int>(ev.k_folds), krng);
+    csv.add(subject, t.plan.key, std::to_string(ev.k_folds) + "_fold", kf);
+    sj["k_fold_ca"] = kf.ca_percent;
+    t.cv_ca.push_back(kf.ca_percent);
+  }
+  if (ev.compare_classifiers) {
+    ordered_json cls;
+    for (std::size_t c = 0; c < t.plan.classifiers.size(); ++c) {
+      auto crng = stream("classifier/" + t.plan.classifiers[c].name);
+      const EvaluationResult r = evaluate_by_instances(t.plan.classifiers[c].make, epochs, instances, repetitions, crng);
+      csv.add(subject, t.plan.key, "classifier:" + t.plan.classifiers[c].name, r);
+      t.classifier_ca(si, static_cast<Eigen::Index>(c)) = r.ca_percent;
+      cls[t.plan.classifiers[c].name] = r.ca_percent;
+    }
+    sj["classifier_ca"] = cls;
+  }
+  if (ev.compare_csp) {
+    for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
+      auto vrng = stream("variant/" + t.plan.csp_variants[v].name);
+      const EvaluationResult r = evaluate_by_instances(t.plan.csp_variants[v].make, epochs, instances, repetitions, vrng);
+      csv.add(subject, t.plan.key, "variant:" + t.plan.csp_variants[v].name, r);
+      t.variant_ca[v].push_back(r.ca_percent);
+      t.variant_kappa[v].push_back(r.kappa);
+    }
+  }
+  if (ev.compare_reference && !t.plan.references.empty()) {
+    ordered_json refs;
+    for (std::size_t r = 0; r < t.plan.references.size(); ++r) {
+      auto rrng = stream("reference/" + t.plan.references[r].name);
+      const EvaluationResult res = evaluate_by_instances(t.plan.references[r].make, epochs, instances, repetitions, rrng);
+      csv.add(subject, t.plan.key, "reference:" + t.plan.references[r].name, res);
+      t.reference_ca[r].push_back(res.ca_percent);
+      t.reference_kappa[r].push_back(res.kappa);
+      t.reference_tpr[r].push_back(res.tpr);
+      t.reference_fpr[r].push_back(res.fpr);
+      refs[t.plan.references[r].name] = result_json(res);
+    }
+    sj["reference"] = refs;
+  }
+  t.per_subject.push_back(std::move(sj));
+}
+
+// metrics.json's object of one family: Table V's means, the classifier comparison with its
+// Friedman test (Tables XIV-XVI, VIII), the CSP variants (Table IV), the reference methods.
+ordered_json family_json(const scenario::EvaluationConfig& ev, const FamilyTotals& t, Eigen::Index n_subjects) {
+  ordered_json f;
+  f["ca"] = mean_of(t.ca);
+  f["ca_sd_over_subjects"] = sd_of(t.ca);
+  f["ca_fold_sd"] = mean_of(t.ca_sd);
+  f["tpr"] = mean_of(t.tpr);
+  f["fpr"] = mean_of(t.fpr);
+  f["kappa"] = mean_of(t.kappa);
+  f["time_s"] = t.time_s;
+  if (!t.cv_ca.empty()) f["k_fold_ca"] = mean_of(t.cv_ca);
+  f["paper_ca"] = t.plan.paper_ca_percent;
+  f["per_subject"] = t.per_subject;
+  if (ev.compare_classifiers && !t.plan.classifiers.empty() && n_subjects >= 2) {
+    const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
+    ordered_json table;
+    std::vector<std::string> names;
+    for (const auto& c : t.plan.classifiers) names.push_back(c.name);
+    table["classifiers"] = names;
+    std::vector<double> mean_ca, rank_sums;
+    for (Eigen::Index c = 0; c < t.classifier_ca.cols(); ++c) {
+      mean_ca.push_back(t.classifier_ca.col(c).mean());
+      rank_sums.push_back(fr.rank_sums[c]);
+    }
+    table["mean_ca"] = mean_ca;
+    table["rank_sums"] = rank_sums;
+    table["friedman_chi2"] = fr.statistic;
+    table["critical_value"] = fr.critical_value;
+    table["reject_null"] = fr.reject_null;
+    f["classifier_comparison"] = table;
+  }
+  if (!t.plan.csp_variants.empty() && ev.compare_csp) {
+    ordered_json variants = ordered_json::array();
+    for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
+      variants.push_back({{"variant", t.plan.csp_variants[v].name}, {"ca", mean_of(t.variant_ca[v])}, {"kappa", mean_of(t.variant_kappa[v])}});
+    }
+    f["csp_variants"] = variants;
+  }
+  if (ev.compare_reference && !t.plan.references.empty()) {
+    ordered_json refs = ordered_json::array();
+    for (std::size_t r = 0; r < t.plan.references.size(); ++r) {
+      refs.push_back({{"method", t.plan.references[r].name},
+                      {"ca", mean_of(t.reference_ca[r])},
+                      {"ca_sd_over_subjects", sd_of(t.reference_ca[r])},
+                      {"tpr", mean_of(t.reference_tpr[r])},
+                      {"fpr", mean_of(t.reference_fpr[r])},
+                      {"kappa", mean_of(t.reference_kappa[r])}});
+    }
+    f["reference"] = refs;
+  }
+  return f;
+}
+
+// Table V, the means and then per subject.
+std::string table_v_text(const scenario::Scenario& sc, const std::vector<FamilyTotals>& families) {
+  const auto& ev = sc.evaluation;
+  std::string s = "\nTable V: per decoder, mean over subjects (pooled test folds); time = modelled processing time\n";
+  s += "  decoder   CA %   (paper)  SD over folds  TPR    FPR    kappa  time s";
+  if (ev.k_folds >= 2) s += "   " + std::to_string(ev.k_folds) + "-fold CA %";
+  s += "\n";
+  for (const FamilyTotals& t : families) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-7s %6.1f  (%4.1f)   %6.2f        %5.2f  %5.2f  %5.2f  %5.3f", t.plan.key.c_str(), mean_of(t.ca),
+                  t.plan.paper_ca_percent, mean_of(t.ca_sd), mean_of(t.tpr), mean_of(t.fpr), mean_of(t.kappa), t.time_s);
+    s += line;
+    if (!t.cv_ca.empty()) s += "   " + format_double("%6.1f", mean_of(t.cv_ca));
+    s += "\n";
+  }
+  for (const FamilyTotals& t : families) {
+    s += "\nTable V, " + t.plan.key + ", per subject: CA % (+- SD over the " + std::to_string(ev.instances) + " folds), TPR, FPR, kappa\n";
+    for (std::size_t i = 0; i < t.ca.size(); ++i) {
+      char line[160];
+      std::snprintf(line, sizeof line, "  s%-3lld %6.1f (+- %5.2f)  %5.2f  %5.2f  %5.2f\n", static_cast<long long>(sc.subjects.first) + static_cast<long long>(i),
+                    t.ca[i], t.ca_sd[i], t.tpr[i], t.fpr[i], t.kappa[i]);
+      s += line;
+    }
+  }
+  return s;
+}
+
+// The reference methods (not the paper's) beside the paper pipeline.
+std::string reference_text(const std::vector<FamilyTotals>& families) {
+  std::string s;
+  bool header = false;
+  for (const FamilyTotals& t : families) {
+    for (std::size_t r = 0; r < t.plan.references.size(); ++r) {
+      if (!header) {
+        s += "\nReference methods on the same epochs and split (field-standard, NOT the paper's; they gauge the signal)\n";
+        s += "  decoder  method                          CA %   (min-max over subjects)  TPR    FPR    kappa   paper pipeline CA %\n";
+        header = true;
+      }
+      const auto& ca = t.reference_ca[r];
+      const double lo = ca.empty() ? 0.0 : *std::min_element(ca.begin(), ca.end());
+      const double hi = ca.empty() ? 0.0 : *std::max_element(ca.begin(), ca.end());
+      char line[256];
+      std::snprintf(line, sizeof line, "  %-7s  %-30s %6.1f   (%5.1f-%5.1f)            %5.2f  %5.2f  %5.2f   %6.1f\n", t.plan.key.c_str(),
+                    t.plan.references[r].name.c_str(), mean_of(ca), lo, hi, mean_of(t.reference_tpr[r]), mean_of(t.reference_fpr[r]),
+                    mean_of(t.reference_kappa[r]), mean_of(t.ca));
+      s += line;
+    }
+  }
+  return s;
+}
+
+// Table IV: the CSP variants of the MI decoder.
+std::string table_iv_text(const FamilyTotals& t) {
+  std::string s = "\nTable IV: CSP variants (mean over subjects)     CA %   kappa   (paper: 94.1/0.89, 97.3/0.86, 98.6/0.92)\n";
+  for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-40s %6.1f  %5.2f\n", t.plan.csp_variants[v].name.c_str(), mean_of(t.variant_ca[v]),
+                  mean_of(t.variant_kappa[v]));
+    s += line;
+  }
+  s += "  (training time: see the decoder benchmarks in tests/bench; a run reads no clock)\n";
+  return s;
+}
+
+// Tables XIV-XVI (the classifiers' CA and Friedman ranks per subject) and VIII (the test).
+std::string classifier_tables_text(const scenario::Scenario& sc, const FamilyTotals& t) {
+  const char* table_names[] = {"XIV", "XV", "XVI"};
+  const std::size_t idx = t.plan.family == scenario::DecoderFamily::kSsvep ? 0 : (t.plan.family == scenario::DecoderFamily::kMi ? 1 : 2);
+  const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
+  std::string s = "\nTable " + std::string(table_names[idx]) + ": " + t.plan.key + " classifiers, CA % (rank) per subject\n  sub ";
+  for (const auto& c : t.plan.classifiers) {
+    char cell[32];
+    std::snprintf(cell, sizeof cell, "%-14s", c.name.c_str());
+    s += cell;
+  }
+  s += "\n";
+  for (Eigen::Index i = 0; i < t.classifier_ca.rows(); ++i) {
+    s += "  s" + std::to_string(sc.subjects.first + i) + (sc.subjects.first + i < 10 ? "  " : " ");
+    for (Eigen::Index c = 0; c < t.classifier_ca.cols(); ++c) {
+      s += format_double("%5.1f", t.classifier_ca(i, c)) + " (" + format_double("%3.1f", fr.ranks(i, c)) + ")   ";
+    }
+    s += "\n";
+  }
+  s += "  rank sums ";
+  for (Eigen::Index c = 0; c < fr.rank_sums.size(); ++c) s += format_double("%-14.1f", fr.rank_sums[c]);
+  s += "\n  Table VIII: chi2_F = " + format_double("%.2f", fr.statistic) + " vs chi2(" + std::to_string(t.classifier_ca.cols() - 1) +
+       ", 0.95) = " + format_double("%.2f", fr.critical_value) + ": null hypothesis " + (fr.reject_null ? "rejected" : "not rejected") + "\n";
+  return s;
+}
+
 }  // namespace
 
 ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Progress& progress) {
@@ -58,239 +305,36 @@ ExperimentOutput run_decoders_evaluation(const scenario::Scenario& sc, const Pro
   if (repetitions < instances) throw std::invalid_argument("evaluation.instances exceeds calibration.repetitions");
   const auto n_subjects = static_cast<Eigen::Index>(sc.subjects.count);
 
-  std::vector<FamilyTotals> families;
-  for (const std::string& key : ev.decoders) {
-    FamilyTotals t;
-    t.plan = decoder_family_plan(sc, scenario::decoder_family_named(key));
-    t.classifier_ca = Eigen::MatrixXd::Zero(n_subjects, static_cast<Eigen::Index>(t.plan.classifiers.size()));
-    t.variant_ca.resize(t.plan.csp_variants.size());
-    t.variant_kappa.resize(t.plan.csp_variants.size());
-    for (auto* v : {&t.reference_ca, &t.reference_kappa, &t.reference_tpr, &t.reference_fpr}) v->resize(t.plan.references.size());
-    t.time_s = t.plan.configured()->processing_time_s();
-    families.push_back(std::move(t));
-  }
-  out.trials_csv = "subject,decoder,evaluation,ca_pct,ca_fold_sd,kappa,tpr,fpr\n";
-  auto csv_row = [&](std::uint64_t subject, const std::string& decoder, const std::string& evaluation, const EvaluationResult& r) {
-    // The evaluation's name may hold a comma ("reference:CSP + LDA, whole window"): quoted.
-    char numbers[160];
-    std::snprintf(numbers, sizeof numbers, ",%.6g,%.6g,%.6g,%.6g,%.6g\n", r.ca_percent, r.ca_fold_sd, r.kappa, r.tpr, r.fpr);
-    out.trials_csv += std::to_string(subject) + "," + csv_field(decoder) + "," + csv_field(evaluation) + numbers;
-  };
-
+  std::vector<FamilyTotals> families = plan_families(sc);
+  TrialsCsv csv;
   for (Eigen::Index si = 0; si < n_subjects; ++si) {
     report(progress, "subjects evaluated", si, n_subjects);
     const auto subject = static_cast<std::uint64_t>(sc.subjects.first + si);
     const CalibrationRecording rec = record_calibration_session(sc, subject);
     out.events.record(rec.session.end, "evaluation", "subject_recorded",
                       {{"subject", static_cast<std::int64_t>(subject)}, {"samples", static_cast<std::int64_t>(rec.data.cols())}});
-    for (FamilyTotals& t : families) {
-      const auto decoder = t.plan.configured();
-      const Eigen::MatrixXd pre = decoders::preprocess_offline(decoder->preprocess(), rec.data, rec.channels, rec.fs_hz);
-      const std::vector<decoders::Epoch> epochs =
-          calibration_epochs(rec.session, pre, rec.fs_hz, sc.calibration.ssvep_frequencies, t.plan.epochs);
-      auto stream = [&](const std::string& what) {
-        return kernel::RandomStream(kernel::StreamKey{.seed = sc.seed, .subject = subject, .path = "evaluate/" + t.plan.key + "/" + what});
-      };
-      auto rng = stream("instances");
-      const EvaluationResult main = evaluate_by_instances(t.plan.configured, epochs, instances, repetitions, rng);
-      csv_row(subject, t.plan.key, "instances", main);
-      ordered_json sj;
-      sj["subject"] = subject;
-      sj["epochs"] = epochs.size();
-      const ordered_json main_json = result_json(main);
-      for (const auto& [k, v] : main_json.items()) sj[k] = v;
-      sj["fold_ca"] = main.fold_ca_percent;
-      t.ca.push_back(main.ca_percent);
-      t.ca_sd.push_back(main.ca_fold_sd);
-      t.tpr.push_back(main.tpr);
-      t.fpr.push_back(main.fpr);
-      t.kappa.push_back(main.kappa);
-      if (ev.k_folds >= 2) {
-        auto krng = stream("k_fold");
-        const EvaluationResult kf = evaluate_k_fold(t.plan.configured, epochs, static_cast<int>(ev.k_folds), krng);
-        csv_row(subject, t.plan.key, std::to_string(ev.k_folds) + "_fold", kf);
-        sj["k_fold_ca"] = kf.ca_percent;
-        t.cv_ca.push_back(kf.ca_percent);
-      }
-      if (ev.compare_classifiers) {
-        ordered_json cls;
-        for (std::size_t c = 0; c < t.plan.classifiers.size(); ++c) {
-          auto crng = stream("classifier/" + t.plan.classifiers[c].name);
-          const EvaluationResult r = evaluate_by_instances(t.plan.classifiers[c].make, epochs, instances, repetitions, crng);
-          csv_row(subject, t.plan.key, "classifier:" + t.plan.classifiers[c].name, r);
-          t.classifier_ca(si, static_cast<Eigen::Index>(c)) = r.ca_percent;
-          cls[t.plan.classifiers[c].name] = r.ca_percent;
-        }
-        sj["classifier_ca"] = cls;
-      }
-      if (ev.compare_csp) {
-        for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
-          auto vrng = stream("variant/" + t.plan.csp_variants[v].name);
-          const EvaluationResult r = evaluate_by_instances(t.plan.csp_variants[v].make, epochs, instances, repetitions, vrng);
-          csv_row(subject, t.plan.key, "variant:" + t.plan.csp_variants[v].name, r);
-          t.variant_ca[v].push_back(r.ca_percent);
-          t.variant_kappa[v].push_back(r.kappa);
-        }
-      }
-      if (ev.compare_reference && !t.plan.references.empty()) {
-        ordered_json refs;
-        for (std::size_t r = 0; r < t.plan.references.size(); ++r) {
-          auto rrng = stream("reference/" + t.plan.references[r].name);
-          const EvaluationResult res = evaluate_by_instances(t.plan.references[r].make, epochs, instances, repetitions, rrng);
-          csv_row(subject, t.plan.key, "reference:" + t.plan.references[r].name, res);
-          t.reference_ca[r].push_back(res.ca_percent);
-          t.reference_kappa[r].push_back(res.kappa);
-          t.reference_tpr[r].push_back(res.tpr);
-          t.reference_fpr[r].push_back(res.fpr);
-          refs[t.plan.references[r].name] = result_json(res);
-        }
-        sj["reference"] = refs;
-      }
-      t.per_subject.push_back(std::move(sj));
-    }
+    for (FamilyTotals& t : families) evaluate_subject(sc, rec, subject, si, t, csv);
   }
-
   report(progress, "subjects evaluated", n_subjects, n_subjects);
-  // ---- metrics.json and the tables -----------------------------------------------------------
+  out.trials_csv = csv.take();
+
   out.metrics["scenario"] = sc.name;
   out.metrics["experiment"] = "decoders";
   out.metrics["seed"] = sc.seed;
   out.metrics["subjects"] = sc.subjects.count;
   out.metrics["instances"] = instances;
   out.metrics["repetitions"] = repetitions;
+  for (const FamilyTotals& t : families) out.metrics[t.plan.key] = family_json(ev, t, n_subjects);
+
   std::string& s = out.summary;
   s += sc.name + " (decoders), seed " + std::to_string(sc.seed) + ": " + count_of(static_cast<std::size_t>(sc.subjects.count), "subject", "subjects") + ", " +
        std::to_string(repetitions) + " calibration repetitions, " + std::to_string(instances) + " instances (train 6, test 1, rotated)\n";
-  s += "\nTable V: per decoder, mean over subjects (pooled test folds); time = modelled processing time\n";
-  s += "  decoder   CA %   (paper)  SD over folds  TPR    FPR    kappa  time s";
-  if (ev.k_folds >= 2) s += "   " + std::to_string(ev.k_folds) + "-fold CA %";
-  s += "\n";
-  for (FamilyTotals& t : families) {
-    ordered_json f;
-    f["ca"] = mean_of(t.ca);
-    f["ca_sd_over_subjects"] = sd_of(t.ca);
-    f["ca_fold_sd"] = mean_of(t.ca_sd);
-    f["tpr"] = mean_of(t.tpr);
-    f["fpr"] = mean_of(t.fpr);
-    f["kappa"] = mean_of(t.kappa);
-    f["time_s"] = t.time_s;
-    if (!t.cv_ca.empty()) f["k_fold_ca"] = mean_of(t.cv_ca);
-    f["paper_ca"] = t.plan.paper_ca_percent;
-    f["per_subject"] = t.per_subject;
-    char line[256];
-    std::snprintf(line, sizeof line, "  %-7s %6.1f  (%4.1f)   %6.2f        %5.2f  %5.2f  %5.2f  %5.3f", t.plan.key.c_str(), mean_of(t.ca),
-                  t.plan.paper_ca_percent, mean_of(t.ca_sd), mean_of(t.tpr), mean_of(t.fpr), mean_of(t.kappa), t.time_s);
-    s += line;
-    if (!t.cv_ca.empty()) s += "   " + format_double("%6.1f", mean_of(t.cv_ca));
-    s += "\n";
-    if (ev.compare_classifiers && !t.plan.classifiers.empty() && n_subjects >= 2) {
-      const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
-      ordered_json table;
-      std::vector<std::string> names;
-      for (const auto& c : t.plan.classifiers) names.push_back(c.name);
-      table["classifiers"] = names;
-      std::vector<double> mean_ca, rank_sums;
-      for (Eigen::Index c = 0; c < t.classifier_ca.cols(); ++c) {
-        mean_ca.push_back(t.classifier_ca.col(c).mean());
-        rank_sums.push_back(fr.rank_sums[c]);
-      }
-      table["mean_ca"] = mean_ca;
-      table["rank_sums"] = rank_sums;
-      table["friedman_chi2"] = fr.statistic;
-      table["critical_value"] = fr.critical_value;
-      table["reject_null"] = fr.reject_null;
-      f["classifier_comparison"] = table;
-    }
-    if (!t.plan.csp_variants.empty() && ev.compare_csp) {
-      ordered_json variants = ordered_json::array();
-      for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
-        variants.push_back({{"variant", t.plan.csp_variants[v].name}, {"ca", mean_of(t.variant_ca[v])}, {"kappa", mean_of(t.variant_kappa[v])}});
-      }
-      f["csp_variants"] = variants;
-    }
-    if (ev.compare_reference && !t.plan.references.empty()) {
-      ordered_json refs = ordered_json::array();
-      for (std::size_t r = 0; r < t.plan.references.size(); ++r) {
-        refs.push_back({{"method", t.plan.references[r].name},
-                        {"ca", mean_of(t.reference_ca[r])},
-                        {"ca_sd_over_subjects", sd_of(t.reference_ca[r])},
-                        {"tpr", mean_of(t.reference_tpr[r])},
-                        {"fpr", mean_of(t.reference_fpr[r])},
-                        {"kappa", mean_of(t.reference_kappa[r])}});
-      }
-      f["reference"] = refs;
-    }
-    out.metrics[t.plan.key] = f;
-  }
-  // Table V per subject.
-  for (FamilyTotals& t : families) {
-    s += "\nTable V, " + t.plan.key + ", per subject: CA % (+- SD over the " + std::to_string(instances) + " folds), TPR, FPR, kappa\n";
-    for (std::size_t i = 0; i < t.ca.size(); ++i) {
-      char line[160];
-      std::snprintf(line, sizeof line, "  s%-3lld %6.1f (+- %5.2f)  %5.2f  %5.2f  %5.2f\n", static_cast<long long>(sc.subjects.first) + static_cast<long long>(i),
-                    t.ca[i], t.ca_sd[i], t.tpr[i], t.fpr[i], t.kappa[i]);
-      s += line;
-    }
-  }
-  // Reference methods (not the paper's).
-  if (ev.compare_reference) {
-    bool header = false;
-    for (FamilyTotals& t : families) {
-      for (std::size_t r = 0; r < t.plan.references.size(); ++r) {
-        if (!header) {
-          s += "\nReference methods on the same epochs and split (field-standard, NOT the paper's; they gauge the signal)\n";
-          s += "  decoder  method                          CA %   (min-max over subjects)  TPR    FPR    kappa   paper pipeline CA %\n";
-          header = true;
-        }
-        const auto& ca = t.reference_ca[r];
-        const double lo = ca.empty() ? 0.0 : *std::min_element(ca.begin(), ca.end());
-        const double hi = ca.empty() ? 0.0 : *std::max_element(ca.begin(), ca.end());
-        char line[256];
-        std::snprintf(line, sizeof line, "  %-7s  %-30s %6.1f   (%5.1f-%5.1f)            %5.2f  %5.2f  %5.2f   %6.1f\n", t.plan.key.c_str(),
-                      t.plan.references[r].name.c_str(), mean_of(ca), lo, hi, mean_of(t.reference_tpr[r]), mean_of(t.reference_fpr[r]),
-                      mean_of(t.reference_kappa[r]), mean_of(t.ca));
-        s += line;
-      }
-    }
-  }
-  // Table IV.
-  for (FamilyTotals& t : families) {
-    if (t.plan.csp_variants.empty() || !ev.compare_csp) continue;
-    s += "\nTable IV: CSP variants (mean over subjects)     CA %   kappa   (paper: 94.1/0.89, 97.3/0.86, 98.6/0.92)\n";
-    for (std::size_t v = 0; v < t.plan.csp_variants.size(); ++v) {
-      char line[160];
-      std::snprintf(line, sizeof line, "  %-40s %6.1f  %5.2f\n", t.plan.csp_variants[v].name.c_str(), mean_of(t.variant_ca[v]),
-                    mean_of(t.variant_kappa[v]));
-      s += line;
-    }
-    s += "  (training time: see the decoder benchmarks in tests/bench; a run reads no clock)\n";
-  }
-  // Tables XIV-XVI and VIII.
-  if (ev.compare_classifiers && n_subjects >= 2) {
-    const char* table_names[] = {"XIV", "XV", "XVI"};
-    for (FamilyTotals& t : families) {
-      const std::size_t idx = t.plan.family == scenario::DecoderFamily::kSsvep ? 0 : (t.plan.family == scenario::DecoderFamily::kMi ? 1 : 2);
-      const ml::FriedmanResult fr = ml::friedman_test(t.classifier_ca);
-      s += "\nTable " + std::string(table_names[idx]) + ": " + t.plan.key + " classifiers, CA % (rank) per subject\n  sub ";
-      for (const auto& c : t.plan.classifiers) {
-        char cell[32];
-        std::snprintf(cell, sizeof cell, "%-14s", c.name.c_str());
-        s += cell;
-      }
-      s += "\n";
-      for (Eigen::Index i = 0; i < t.classifier_ca.rows(); ++i) {
-        s += "  s" + std::to_string(sc.subjects.first + i) + (sc.subjects.first + i < 10 ? "  " : " ");
-        for (Eigen::Index c = 0; c < t.classifier_ca.cols(); ++c) {
-          s += format_double("%5.1f", t.classifier_ca(i, c)) + " (" + format_double("%3.1f", fr.ranks(i, c)) + ")   ";
-        }
-        s += "\n";
-      }
-      s += "  rank sums ";
-      for (Eigen::Index c = 0; c < fr.rank_sums.size(); ++c) s += format_double("%-14.1f", fr.rank_sums[c]);
-      s += "\n  Table VIII: chi2_F = " + format_double("%.2f", fr.statistic) + " vs chi2(" + std::to_string(t.classifier_ca.cols() - 1) +
-           ", 0.95) = " + format_double("%.2f", fr.critical_value) + ": null hypothesis " + (fr.reject_null ? "rejected" : "not rejected") + "\n";
-    }
-  }
+  s += table_v_text(sc, families);
+  if (ev.compare_reference) s += reference_text(families);
+  for (const FamilyTotals& t : families)
+    if (!t.plan.csp_variants.empty() && ev.compare_csp) s += table_iv_text(t);
+  if (ev.compare_classifiers && n_subjects >= 2)
+    for (const FamilyTotals& t : families) s += classifier_tables_text(sc, t);
   return out;
 }
 
