@@ -152,25 +152,132 @@ void remove_if_present(const fs::path& path) {
 
 }  // namespace
 
+namespace {
+
+// The metric prefixes of sweep.csv: --metrics, else the file's sweep.metrics, whose default
+// `control` stands for each experiment's own figures.
+std::vector<std::string> sweep_metrics(const SweepArgs& args, const scenario::Scenario& shipped) {
+  std::vector<std::string> metrics = args.metrics;
+  const bool from_command_line = !metrics.empty();
+  if (metrics.empty()) metrics = shipped.sweep.metrics;
+  if (!from_command_line && metrics == scenario::SweepConfig{}.metrics) {
+    switch (shipped.experiment) {
+      case scenario::Experiment::kClosedLoop: break;
+      case scenario::Experiment::kPlantStep: metrics = {"analysis"}; break;
+      case scenario::Experiment::kDecoders: metrics = shipped.evaluation.decoders; break;
+      case scenario::Experiment::kSynth: metrics = {"sampling_rate_hz"}; break;
+    }
+  }
+  check_metric_prefixes(metrics, from_command_line, args.scenario_file, shipped.experiment);
+  return metrics;
+}
+
+// The points without a complete directory of their own scenario (all of them with --force).
+std::vector<std::size_t> points_to_run(const run::SweepPlan& plan, const fs::path& out, bool force) {
+  std::vector<std::size_t> todo;
+  std::size_t complete = 0;
+  for (const run::SweepPoint& p : plan.points) {
+    const run::PointState state = run::point_state(out, p);
+    if (state == run::PointState::kComplete && !force) {
+      ++complete;
+      continue;
+    }
+    if (state == run::PointState::kStale && !force) {
+      std::cerr << "sweep: " << run::point_dir(out, p).string() << " holds a run of another scenario (the file or --set changed); recomputing it\n";
+    }
+    todo.push_back(p.index);
+  }
+  if (complete > 0) {
+    std::cerr << "sweep: " << complete << " of " << plan.points.size() << " points already complete in " << (out / "points").string()
+              << ", not re-run (--force recomputes them)\n";
+  }
+  return todo;
+}
+
+// Runs the points of `todo` as `bcisim run` children, at most `jobs` at once; a point's outcome
+// is its run's (skipped points keep theirs: complete). Stops starting points once `children`
+// is stopping (an interrupt); the stopped ones are no failures.
+void run_points(const run::SweepPlan& plan, const fs::path& out, const std::vector<std::size_t>& todo, std::size_t jobs, ChildGroup& children,
+                std::vector<run::PointOutcome>& outcomes) {
+  const std::string executable = current_executable().string();
+  const run::Progress progress = terminal_progress();
+  std::map<pid_t, std::size_t> running;  // pid -> point index
+  std::size_t next = 0, done = 0;
+  run::report(progress, "sweep points", 0, static_cast<std::int64_t>(todo.size()));
+  while ((next < todo.size() && !children.stopping()) || !running.empty()) {
+    while (running.size() < jobs && next < todo.size() && !children.stopping()) {
+      const run::SweepPoint& p = plan.points[todo[next++]];
+      std::vector<std::string> argv{executable, "run", plan.scenario_file.string()};
+      for (const std::string& s : p.set_overrides) {
+        argv.emplace_back("--set");
+        argv.push_back(s);
+      }
+      argv.emplace_back("--out");
+      argv.push_back(run::point_dir(out, p).string());
+      argv.emplace_back("--force");  // DIR/points/ is the sweep's own: a point recomputed replaces whatever its folder holds
+      try {
+        running.emplace(children.spawn(argv, run::point_log(out, p)), p.index);
+      } catch (const std::system_error& e) {
+        if (children.stopping()) break;
+        outcomes[p.index] = run::PointOutcome{false, e.what()};
+        std::cerr << "sweep: point " << p.dir_name << " failed: " << e.what() << "\n";
+        run::report(progress, "sweep points", static_cast<std::int64_t>(++done), static_cast<std::int64_t>(todo.size()));
+      }
+    }
+    if (running.empty()) continue;
+    const ChildExit exit = wait_any_child();
+    const auto it = running.find(exit.pid);
+    if (it == running.end()) continue;  // not one of ours
+    const run::SweepPoint& p = plan.points[it->second];
+    running.erase(it);
+    children.forget(exit.pid);
+    if (children.stopping()) continue;  // stopped by the interrupt: not a failure of the point
+    run::PointOutcome& outcome = outcomes[p.index];
+    if (exit.exited && exit.code == kExitOk) {
+      outcome = run::point_state(out, p) == run::PointState::kComplete
+                    ? run::PointOutcome{true, {}}
+                    : run::PointOutcome{false, "the run ended with exit code 0 but left no complete " + run::point_dir(out, p).string()};
+    } else {
+      outcome = run::PointOutcome{false, run_failure_reason(exit, run::point_log(out, p))};
+    }
+    if (!outcome.ok) {
+      if (progress) std::cerr << "\n";
+      std::cerr << "sweep: point " << p.dir_name << " failed: " << outcome.failure << " (log: " << run::point_log(out, p).string() << ")\n";
+    }
+    run::report(progress, "sweep points", static_cast<std::int64_t>(++done), static_cast<std::int64_t>(todo.size()));
+  }
+}
+
+// sweep.csv, sweep.json and the table on stdout.
+int write_summary(const run::SweepPlan& plan, const fs::path& out, const std::vector<run::PointOutcome>& outcomes,
+                  const std::vector<std::string>& metrics) {
+  const run::SweepTable table = run::sweep_table(plan, out, outcomes, metrics);
+  const bool any_ok = std::any_of(table.outcomes.begin(), table.outcomes.end(), [](const auto& o) { return o.ok; });
+  if (table.metric_columns == 0 && any_ok) {
+    std::cerr << "sweep: no numeric metric under";
+    for (const std::string& m : metrics) std::cerr << " '" << m << "'";
+    std::cerr << " in the points' metrics.json; choose others with --metrics PREFIX (e.g. --metrics analysis)\n";
+  }
+  run::write_file_atomically(out / "sweep.csv", run::to_csv(table));
+  run::write_file_atomically(out / "sweep.json", run::sweep_json(plan, table, metrics));
+  const std::size_t total = plan.points.size();
+  const auto failed = static_cast<std::size_t>(std::count_if(table.outcomes.begin(), table.outcomes.end(), [](const auto& o) { return !o.ok; }));
+  std::cout << "sweep of " << plan.scenario_file.string() << ": " << total << " points, " << total - failed << " ok, " << failed << " failed\n";
+  print_table(table, out / "sweep.csv");
+  std::cout << "results in " << (out / "sweep.csv").string() << ", " << (out / "sweep.json").string() << "\n";
+  return failed == 0 ? kExitOk : kExitRunFailed;
+}
+
+}  // namespace
+
 int sweep_command(const SweepArgs& args) {
   run::SweepPlan plan;
-  std::vector<std::string> metrics = args.metrics;
+  std::vector<std::string> metrics;
   try {
     // No --grid / --metrics: what the scenario file ships (sweep.grid, sweep.metrics), e.g.
     // Table X's lambda sweep.
     const scenario::Scenario shipped = scenario::load_scenario(args.scenario_file, args.set_overrides);
-    const bool metrics_from_command_line = !metrics.empty();
-    if (metrics.empty()) metrics = shipped.sweep.metrics;
-    // The default `control` is the closed loop's; other experiments have their own figures.
-    if (!metrics_from_command_line && metrics == scenario::SweepConfig{}.metrics) {
-      switch (shipped.experiment) {
-        case scenario::Experiment::kClosedLoop: break;
-        case scenario::Experiment::kPlantStep: metrics = {"analysis"}; break;
-        case scenario::Experiment::kDecoders: metrics = shipped.evaluation.decoders; break;
-        case scenario::Experiment::kSynth: metrics = {"sampling_rate_hz"}; break;
-      }
-    }
-    check_metric_prefixes(metrics, metrics_from_command_line, args.scenario_file, shipped.experiment);
+    metrics = sweep_metrics(args, shipped);
     std::vector<std::string> grid = args.grid;
     if (grid.empty()) grid = shipped.sweep.grid;
     if (grid.empty()) {
@@ -185,8 +292,7 @@ int sweep_command(const SweepArgs& args) {
   const fs::path& out = args.out_dir;
   const std::size_t total = plan.points.size();
   static constexpr std::string_view kSweepEntries[] = {"points", "logs", "sweep.csv", "sweep.json"};
-  if (!accept_output_target(out, run::inspect_output_target(out, kSweepEntries, "sweep"), args.force,
-                            "resuming the earlier sweep there")) {
+  if (!accept_output_target(out, run::inspect_output_target(out, kSweepEntries, "sweep"), args.force, "resuming the earlier sweep there")) {
     return kExitBadInput;
   }
 
@@ -196,106 +302,27 @@ int sweep_command(const SweepArgs& args) {
     remove_if_present(out / "sweep.csv");
     remove_if_present(out / "sweep.json");
 
-    // Which points to run: those without a complete directory of their own scenario.
-    std::vector<std::size_t> todo;
-    std::size_t complete = 0;
-    for (const run::SweepPoint& p : plan.points) {
-      const run::PointState state = run::point_state(out, p);
-      if (state == run::PointState::kComplete && !args.force) {
-        ++complete;
-        continue;
-      }
-      if (state == run::PointState::kStale && !args.force) {
-        std::cerr << "sweep: " << run::point_dir(out, p).string()
-                  << " holds a run of another scenario (the file or --set changed); recomputing it\n";
-      }
-      todo.push_back(p.index);
-    }
-    if (complete > 0) {
-      std::cerr << "sweep: " << complete << " of " << total << " points already complete in " << (out / "points").string()
-                << ", not re-run (--force recomputes them)\n";
-    }
+    const std::vector<std::size_t> todo = points_to_run(plan, out, args.force);
     const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(args.jobs), std::max<std::size_t>(todo.size(), 1));
     if (!todo.empty()) std::cerr << "sweep: running " << todo.size() << " of " << total << " points, " << jobs << " at a time\n";
 
     // Every point starts as "complete" (skipped ones are); those that run get their own outcome.
     std::vector<run::PointOutcome> outcomes(total, run::PointOutcome{true, {}});
-    const std::string executable = current_executable().string();
-    const run::Progress progress = terminal_progress();
-    std::map<pid_t, std::size_t> running;  // pid -> point index
-    std::size_t next = 0, done = 0;
     // SIGINT / SIGTERM: stop the running points (each removes its partial directory), start no
     // more, keep the complete ones, say how to resume.
     ChildGroup children;
     const InterruptWatcher watcher([&children](int) { children.stop_all(SIGTERM); });
-    run::report(progress, "sweep points", 0, static_cast<std::int64_t>(todo.size()));
-    while ((next < todo.size() && !children.stopping()) || !running.empty()) {
-      while (running.size() < jobs && next < todo.size() && !children.stopping()) {
-        const run::SweepPoint& p = plan.points[todo[next++]];
-        std::vector<std::string> argv{executable, "run", plan.scenario_file.string()};
-        for (const std::string& s : p.set_overrides) {
-          argv.emplace_back("--set");
-          argv.push_back(s);
-        }
-        argv.emplace_back("--out");
-        argv.push_back(run::point_dir(out, p).string());
-        argv.emplace_back("--force");  // DIR/points/ is the sweep's own: a point recomputed replaces whatever its folder holds
-        try {
-          running.emplace(children.spawn(argv, run::point_log(out, p)), p.index);
-        } catch (const std::system_error& e) {
-          if (children.stopping()) break;
-          outcomes[p.index] = run::PointOutcome{false, e.what()};
-          std::cerr << "sweep: point " << p.dir_name << " failed: " << e.what() << "\n";
-          run::report(progress, "sweep points", static_cast<std::int64_t>(++done), static_cast<std::int64_t>(todo.size()));
-        }
-      }
-      if (running.empty()) continue;
-      const ChildExit exit = wait_any_child();
-      const auto it = running.find(exit.pid);
-      if (it == running.end()) continue;  // not one of ours
-      const run::SweepPoint& p = plan.points[it->second];
-      running.erase(it);
-      children.forget(exit.pid);
-      if (children.stopping()) continue;  // stopped by the interrupt: not a failure of the point
-      run::PointOutcome& outcome = outcomes[p.index];
-      if (exit.exited && exit.code == kExitOk) {
-        outcome = run::point_state(out, p) == run::PointState::kComplete
-                      ? run::PointOutcome{true, {}}
-                      : run::PointOutcome{false, "the run ended with exit code 0 but left no complete " + run::point_dir(out, p).string()};
-      } else {
-        outcome = run::PointOutcome{false, run_failure_reason(exit, run::point_log(out, p))};
-      }
-      if (!outcome.ok) {
-        if (progress) std::cerr << "\n";
-        std::cerr << "sweep: point " << p.dir_name << " failed: " << outcome.failure << " (log: " << run::point_log(out, p).string() << ")\n";
-      }
-      run::report(progress, "sweep points", static_cast<std::int64_t>(++done), static_cast<std::int64_t>(todo.size()));
-    }
-
+    run_points(plan, out, todo, jobs, children, outcomes);
     if (const int signo = watcher.received(); signo != 0) {
       std::size_t kept = 0;
       for (const run::SweepPoint& p : plan.points) kept += run::point_state(out, p) == run::PointState::kComplete ? 1 : 0;
-      if (progress) std::cerr << "\n";
+      if (terminal_progress()) std::cerr << "\n";
       std::cerr << "sweep: interrupted by " << signal_name(signo) << ": " << kept << " of " << total << " points complete in "
                 << (out / "points").string() << " (kept); the points that were running were stopped and left nothing; "
                 << "no sweep.csv. Run the same command again to resume.\n";
       return InterruptWatcher::exit_code(signo);
     }
-    const run::SweepTable table = run::sweep_table(plan, out, outcomes, metrics);
-    const bool any_ok = std::any_of(table.outcomes.begin(), table.outcomes.end(), [](const auto& o) { return o.ok; });
-    if (table.metric_columns == 0 && any_ok) {
-      std::cerr << "sweep: no numeric metric under";
-      for (const std::string& m : metrics) std::cerr << " '" << m << "'";
-      std::cerr << " in the points' metrics.json; choose others with --metrics PREFIX (e.g. --metrics analysis)\n";
-    }
-    run::write_file_atomically(out / "sweep.csv", run::to_csv(table));
-    run::write_file_atomically(out / "sweep.json", run::sweep_json(plan, table, metrics));
-
-    const auto failed = static_cast<std::size_t>(std::count_if(table.outcomes.begin(), table.outcomes.end(), [](const auto& o) { return !o.ok; }));
-    std::cout << "sweep of " << plan.scenario_file.string() << ": " << total << " points, " << total - failed << " ok, " << failed << " failed\n";
-    print_table(table, out / "sweep.csv");
-    std::cout << "results in " << (out / "sweep.csv").string() << ", " << (out / "sweep.json").string() << "\n";
-    return failed == 0 ? kExitOk : kExitRunFailed;
+    return write_summary(plan, out, outcomes, metrics);
   } catch (const std::exception& e) {
     std::cerr << "bcisim: sweep failed: " << e.what() << "\n";
     return kExitRunFailed;
