@@ -115,6 +115,17 @@ class EegGenerator {
   std::vector<BlinkRecord> take_spontaneous_blinks();
 
  private:
+  // The constructor's parts, called in this order (the anatomy stream's draws depend on it).
+  void validate_options() const;
+  void lay_out_rows();
+  Eigen::VectorXd source_column(const SphereHeadModel& head, const std::vector<Dipole>& dipoles, double amplitude_uv) const;
+  void build_background(const SphereHeadModel& head, kernel::RandomStream& anatomy);
+  void build_rhythms(const SphereHeadModel& head, kernel::RandomStream& anatomy);
+  void build_evoked_sources(const SphereHeadModel& head, kernel::RandomStream& anatomy);
+  void build_emg(const SphereHeadModel& head);
+  void build_electrodes();
+  void build_amplifier_highpass();
+
   enum class EventType : std::uint8_t {
     kGazeStart, kGazeOnset, kGazeStop, kMiStart, kErdOn, kMiStop, kErsOn, kErsOff,
     kChewStart, kChewStop, kBlinksOn, kBlinksOff
