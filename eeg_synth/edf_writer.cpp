@@ -235,25 +235,142 @@ void EdfWriter::add_annotation(kernel::Time onset, kernel::Time duration, std::s
       {onset.ns(), duration.ns(), std::move(text), static_cast<std::int64_t>(annotations_.size())});
 }
 
+// Pads the last record with the digital value nearest to 0 uV: EDF+C has no way to say a record
+// is partial, so the padding is a flat, obviously artificial line.
+void EdfWriter::pad_last_record() {
+  const auto zero = static_cast<std::int16_t>(std::clamp<long>(
+      std::lround(-physical_min_uv_ * (kDigitalMax - kDigitalMin) /
+                      (physical_max_uv_ - physical_min_uv_) + kDigitalMin),
+      kDigitalMin, kDigitalMax));
+  const auto u = static_cast<std::uint16_t>(zero);
+  for (std::size_t c = 0; c < labels_.size(); ++c)
+    for (std::int64_t k = fill_; k < samples_per_record_; ++k) {
+      const std::size_t at = (c * static_cast<std::size_t>(samples_per_record_) +
+                              static_cast<std::size_t>(k)) * 2;
+      record_bytes_[at] = static_cast<char>(u & 0xFF);
+      record_bytes_[at + 1] = static_cast<char>(u >> 8);
+    }
+}
+
+// The TALs of every record (EDF+ 2.2.2-2.2.4) and the bytes of the annotation signal per record.
+EdfWriter::RecordAnnotations EdfWriter::record_annotations(std::int64_t n_records) const {
+  // The time-keeping TAL first, then the annotations whose onset falls in the record, in onset
+  // order (ties: insertion order).
+  std::vector<Annotation> sorted = annotations_;
+  std::sort(sorted.begin(), sorted.end(), [](const Annotation& a, const Annotation& b) {
+    return a.onset_ns != b.onset_ns ? a.onset_ns < b.onset_ns : a.seq < b.seq;
+  });
+  std::vector<std::string> tals(static_cast<std::size_t>(n_records));
+  // Built with append() rather than "literal" + std::string, which trips GCC 12's false
+  // -Wrestrict positive (GCC bug 105329).
+  auto append_tal = [](std::string& t, std::int64_t onset_ns, std::int64_t duration_ns,
+                       const std::string& text) {
+    t += '+';
+    t += seconds_text(onset_ns);
+    if (duration_ns > 0) {
+      t += '\x15';
+      t += seconds_text(duration_ns);
+    }
+    t += '\x14';
+    t += text;
+    t += '\x14';
+    t += '\0';
+  };
+  for (std::int64_t r = 0; r < n_records; ++r)
+    append_tal(tals[static_cast<std::size_t>(r)], r * record_duration_ns_, 0, "");
+  for (const auto& a : sorted) {
+    const std::int64_t r = std::min(a.onset_ns / record_duration_ns_, n_records - 1);
+    append_tal(tals[static_cast<std::size_t>(r)], a.onset_ns, a.duration_ns, a.text);
+  }
+  std::size_t annotation_bytes = 0;
+  for (const auto& t : tals) annotation_bytes = std::max(annotation_bytes, t.size());
+  annotation_bytes += annotation_bytes % 2;  // whole 2-byte "samples" (EDF+ 2.2.1)
+  if (annotation_bytes == 0) annotation_bytes = 2;
+
+  return {std::move(tals), annotation_bytes};
+}
+
+// The main header and the signal headers (EDF 1992; EDF+ 2.1.1, 2.1.3).
+std::string EdfWriter::header_text(std::int64_t n_records, std::size_t annotation_bytes) const {
+  // Main header, 256 bytes.
+  const auto& st = options_.start;
+  const std::string date_text = two_digits(st.day) + "-" + kMonths[st.month - 1] + "-" +
+                                std::to_string(st.year);
+  const std::size_t ns = labels_.size() + 1;
+  std::string header;
+  header.reserve(256 * (ns + 1));
+  put_field(header, "0", 8, "version");
+  put_field(header,
+            subfield(options_.patient_code) + " " + subfield(options_.patient_sex) + " " +
+                subfield(options_.patient_birthdate) + " " + subfield(options_.patient_name),
+            80, "patient identification");
+  put_field(header,
+            "Startdate " + date_text + " " + subfield(options_.recording_admin_code) + " " +
+                subfield(options_.technician) + " " + subfield(options_.equipment),
+            80, "recording identification");
+  put_field(header, two_digits(st.day) + "." + two_digits(st.month) + "." +
+                        two_digits(st.year % 100), 8, "start date");
+  put_field(header, two_digits(st.hour) + "." + two_digits(st.minute) + "." +
+                        two_digits(st.second), 8, "start time");
+  put_field(header, std::to_string(256 * (ns + 1)), 8, "header bytes");
+  put_field(header, "EDF+C", 44, "reserved");
+  put_field(header, std::to_string(n_records), 8, "number of data records");
+  put_field(header, record_duration_text_, 8, "record duration");
+  put_field(header, std::to_string(ns), 4, "number of signals");
+  // Signal headers: each field for all signals, then the next field (EDF 1992).
+  const std::string annotation_label = "EDF Annotations";
+  for (const auto& l : labels_) put_field(header, l, 16, "label");
+  put_field(header, annotation_label, 16, "label");
+  for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, options_.transducer, 80, "transducer");
+  put_field(header, "", 80, "transducer");
+  for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, "uV", 8, "physical dimension");
+  put_field(header, "", 8, "physical dimension");
+  // EDF+ 2.2.1: the annotation signal needs distinct physical extremes; -1/1 is the custom.
+  for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, physical_min_text_, 8, "physical minimum");
+  put_field(header, "-1", 8, "physical minimum");
+  for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, physical_max_text_, 8, "physical maximum");
+  put_field(header, "1", 8, "physical maximum");
+  for (std::size_t i = 0; i < ns; ++i) put_field(header, std::to_string(kDigitalMin), 8, "digital minimum");
+  for (std::size_t i = 0; i < ns; ++i) put_field(header, std::to_string(kDigitalMax), 8, "digital maximum");
+  for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, options_.prefiltering, 80, "prefiltering");
+  put_field(header, "", 80, "prefiltering");
+  for (std::size_t i = 0; i < labels_.size(); ++i)
+    put_field(header, std::to_string(samples_per_record_), 8, "samples per record");
+  put_field(header, std::to_string(annotation_bytes / 2), 8, "samples per record");
+  for (std::size_t i = 0; i < ns; ++i) put_field(header, "", 32, "reserved");
+
+  return header;
+}
+
+// The final file: the header, then each data record followed by its annotation slot.
+void EdfWriter::write_file(const std::string& header, const RecordAnnotations& annotations, std::int64_t n_records) {
+  std::ofstream out(part_path_, std::ios::binary | std::ios::trunc);
+  if (!out)
+    throw std::runtime_error("EdfWriter: cannot create " + part_path_.string() + ": " +
+                             std::strerror(errno));
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  std::ifstream in(samples_path_, std::ios::binary);
+  if (!in) throw std::runtime_error("EdfWriter: cannot reopen " + samples_path_.string());
+  std::string slot;
+  for (std::int64_t r = 0; r < n_records; ++r) {
+    in.read(record_bytes_.data(), static_cast<std::streamsize>(record_bytes_.size()));
+    if (!in) throw std::runtime_error("EdfWriter: short read from " + samples_path_.string());
+    out.write(record_bytes_.data(), static_cast<std::streamsize>(record_bytes_.size()));
+    slot = annotations.tals[static_cast<std::size_t>(r)];
+    slot.resize(annotations.bytes, '\0');  // unused bytes are 0 (EDF+ 2.2.2)
+    out.write(slot.data(), static_cast<std::streamsize>(slot.size()));
+  }
+  in.close();
+  out.close();
+  if (!out) throw std::runtime_error("EdfWriter: writing " + part_path_.string() + " failed");
+}
+
 void EdfWriter::close() {
   if (closed_) return;
   closed_ = true;  // from here on, failure discards the temporaries and leaves no target
   try {
     if (fill_ > 0) {
-      // Pad the last record with the digital value nearest to 0 uV: EDF+C has no way to say a
-      // record is partial, so the padding is a flat, obviously artificial line.
-      const auto zero = static_cast<std::int16_t>(std::clamp<long>(
-          std::lround(-physical_min_uv_ * (kDigitalMax - kDigitalMin) /
-                          (physical_max_uv_ - physical_min_uv_) + kDigitalMin),
-          kDigitalMin, kDigitalMax));
-      const auto u = static_cast<std::uint16_t>(zero);
-      for (std::size_t c = 0; c < labels_.size(); ++c)
-        for (std::int64_t k = fill_; k < samples_per_record_; ++k) {
-          const std::size_t at = (c * static_cast<std::size_t>(samples_per_record_) +
-                                  static_cast<std::size_t>(k)) * 2;
-          record_bytes_[at] = static_cast<char>(u & 0xFF);
-          record_bytes_[at + 1] = static_cast<char>(u >> 8);
-        }
+      pad_last_record();
       flush_record();
     }
     samples_.close();
@@ -263,106 +380,8 @@ void EdfWriter::close() {
     if (n_records == 0 && !annotations_.empty())
       throw std::logic_error("EdfWriter::close: annotations but no samples; an EDF+ annotation "
                              "must live in a data record");
-
-    // TALs per record (EDF+ 2.2.2-2.2.4): the time-keeping TAL first, then the annotations whose
-    // onset falls in the record, in onset order (ties: insertion order).
-    std::vector<Annotation> sorted = annotations_;
-    std::sort(sorted.begin(), sorted.end(), [](const Annotation& a, const Annotation& b) {
-      return a.onset_ns != b.onset_ns ? a.onset_ns < b.onset_ns : a.seq < b.seq;
-    });
-    std::vector<std::string> tals(static_cast<std::size_t>(n_records));
-    // Built with append() rather than "literal" + std::string, which trips GCC 12's false
-    // -Wrestrict positive (GCC bug 105329).
-    auto append_tal = [](std::string& t, std::int64_t onset_ns, std::int64_t duration_ns,
-                         const std::string& text) {
-      t += '+';
-      t += seconds_text(onset_ns);
-      if (duration_ns > 0) {
-        t += '\x15';
-        t += seconds_text(duration_ns);
-      }
-      t += '\x14';
-      t += text;
-      t += '\x14';
-      t += '\0';
-    };
-    for (std::int64_t r = 0; r < n_records; ++r)
-      append_tal(tals[static_cast<std::size_t>(r)], r * record_duration_ns_, 0, "");
-    for (const auto& a : sorted) {
-      const std::int64_t r = std::min(a.onset_ns / record_duration_ns_, n_records - 1);
-      append_tal(tals[static_cast<std::size_t>(r)], a.onset_ns, a.duration_ns, a.text);
-    }
-    std::size_t annotation_bytes = 0;
-    for (const auto& t : tals) annotation_bytes = std::max(annotation_bytes, t.size());
-    annotation_bytes += annotation_bytes % 2;  // whole 2-byte "samples" (EDF+ 2.2.1)
-    if (annotation_bytes == 0) annotation_bytes = 2;
-
-    // Main header, 256 bytes (EDF 1992; EDF+ 2.1.1, 2.1.3).
-    const auto& st = options_.start;
-    const std::string date_text = two_digits(st.day) + "-" + kMonths[st.month - 1] + "-" +
-                                  std::to_string(st.year);
-    const std::size_t ns = labels_.size() + 1;
-    std::string header;
-    header.reserve(256 * (ns + 1));
-    put_field(header, "0", 8, "version");
-    put_field(header,
-              subfield(options_.patient_code) + " " + subfield(options_.patient_sex) + " " +
-                  subfield(options_.patient_birthdate) + " " + subfield(options_.patient_name),
-              80, "patient identification");
-    put_field(header,
-              "Startdate " + date_text + " " + subfield(options_.recording_admin_code) + " " +
-                  subfield(options_.technician) + " " + subfield(options_.equipment),
-              80, "recording identification");
-    put_field(header, two_digits(st.day) + "." + two_digits(st.month) + "." +
-                          two_digits(st.year % 100), 8, "start date");
-    put_field(header, two_digits(st.hour) + "." + two_digits(st.minute) + "." +
-                          two_digits(st.second), 8, "start time");
-    put_field(header, std::to_string(256 * (ns + 1)), 8, "header bytes");
-    put_field(header, "EDF+C", 44, "reserved");
-    put_field(header, std::to_string(n_records), 8, "number of data records");
-    put_field(header, record_duration_text_, 8, "record duration");
-    put_field(header, std::to_string(ns), 4, "number of signals");
-    // Signal headers: each field for all signals, then the next field (EDF 1992).
-    const std::string annotation_label = "EDF Annotations";
-    for (const auto& l : labels_) put_field(header, l, 16, "label");
-    put_field(header, annotation_label, 16, "label");
-    for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, options_.transducer, 80, "transducer");
-    put_field(header, "", 80, "transducer");
-    for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, "uV", 8, "physical dimension");
-    put_field(header, "", 8, "physical dimension");
-    // EDF+ 2.2.1: the annotation signal needs distinct physical extremes; -1/1 is the custom.
-    for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, physical_min_text_, 8, "physical minimum");
-    put_field(header, "-1", 8, "physical minimum");
-    for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, physical_max_text_, 8, "physical maximum");
-    put_field(header, "1", 8, "physical maximum");
-    for (std::size_t i = 0; i < ns; ++i) put_field(header, std::to_string(kDigitalMin), 8, "digital minimum");
-    for (std::size_t i = 0; i < ns; ++i) put_field(header, std::to_string(kDigitalMax), 8, "digital maximum");
-    for (std::size_t i = 0; i < labels_.size(); ++i) put_field(header, options_.prefiltering, 80, "prefiltering");
-    put_field(header, "", 80, "prefiltering");
-    for (std::size_t i = 0; i < labels_.size(); ++i)
-      put_field(header, std::to_string(samples_per_record_), 8, "samples per record");
-    put_field(header, std::to_string(annotation_bytes / 2), 8, "samples per record");
-    for (std::size_t i = 0; i < ns; ++i) put_field(header, "", 32, "reserved");
-
-    std::ofstream out(part_path_, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error("EdfWriter: cannot create " + part_path_.string() + ": " +
-                               std::strerror(errno));
-    out.write(header.data(), static_cast<std::streamsize>(header.size()));
-    std::ifstream in(samples_path_, std::ios::binary);
-    if (!in) throw std::runtime_error("EdfWriter: cannot reopen " + samples_path_.string());
-    std::string slot;
-    for (std::int64_t r = 0; r < n_records; ++r) {
-      in.read(record_bytes_.data(), static_cast<std::streamsize>(record_bytes_.size()));
-      if (!in) throw std::runtime_error("EdfWriter: short read from " + samples_path_.string());
-      out.write(record_bytes_.data(), static_cast<std::streamsize>(record_bytes_.size()));
-      slot = tals[static_cast<std::size_t>(r)];
-      slot.resize(annotation_bytes, '\0');  // unused bytes are 0 (EDF+ 2.2.2)
-      out.write(slot.data(), static_cast<std::streamsize>(slot.size()));
-    }
-    in.close();
-    out.close();
-    if (!out) throw std::runtime_error("EdfWriter: writing " + part_path_.string() + " failed");
+    const RecordAnnotations annotations = record_annotations(n_records);
+    write_file(header_text(n_records, annotations.bytes), annotations, n_records);
     std::filesystem::rename(part_path_, path_);  // throws std::filesystem::filesystem_error
     std::error_code ec;
     std::filesystem::remove(samples_path_, ec);

@@ -120,6 +120,16 @@ class EdfWriter {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  // close()'s parts.
+  struct RecordAnnotations {
+    std::vector<std::string> tals;  // per record
+    std::size_t bytes = 0;          // of each record's annotation slot
+  };
+  void pad_last_record();
+  RecordAnnotations record_annotations(std::int64_t n_records) const;
+  std::string header_text(std::int64_t n_records, std::size_t annotation_bytes) const;
+  void write_file(const std::string& header, const RecordAnnotations& annotations, std::int64_t n_records);
+
   struct Annotation {
     std::int64_t onset_ns;
     std::int64_t duration_ns;
