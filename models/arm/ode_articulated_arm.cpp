@@ -98,36 +98,46 @@ OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
   std::unique_ptr<OdeArticulatedArm> arm(new OdeArticulatedArm(robot, options));
   OdeArticulatedArm& a = *arm;
   if (!a.library_.ok()) return Result::failure("ODE initialisation (dInitODE2) failed");
+  if (auto why = a.create_world(options)) return Result::failure(*why);
+  if (auto why = a.create_bodies(initial_positions_rad)) return Result::failure(*why);
+  if (auto why = a.create_hinges(initial_positions_rad)) return Result::failure(*why);
+  return Result::success(std::move(arm));
+}
 
-  const RobotDescription& r = a.robot_;
-  a.initial_link_poses_ = link_poses(r, initial_positions_rad);
-  const std::vector<RigidGroup> groups = rigid_groups(r);
-  a.body_of_link_.assign(r.links.size(), kNone);
-  a.group_root_of_link_.assign(r.links.size(), 0);
-  a.link_in_group_root_.assign(r.links.size(), Eigen::Isometry3d::Identity());
-
-  a.world_.reset(dWorldCreate());
-  if (!a.world_) return Result::failure("dWorldCreate failed");
-  dWorldID world = a.world_.get();
+std::optional<std::string> OdeArticulatedArm::create_world(const Options& options) {
+  world_.reset(dWorldCreate());
+  if (!world_) return "dWorldCreate failed";
+  dWorldID world = world_.get();
   dWorldSetGravity(world, 0.0, 0.0, -options.gravity_m_s2);
   dWorldSetERP(world, options.erp);
   dWorldSetCFM(world, options.cfm);
+  return std::nullopt;
+}
 
+// One ODE body per rigid group (links joined by fixed joints), at the group's centre of mass.
+std::optional<std::string> OdeArticulatedArm::create_bodies(std::span<const double> initial_positions_rad) {
+  const RobotDescription& r = robot_;
+  const std::string where = r.source_path + ": ";
+  initial_link_poses_ = link_poses(r, initial_positions_rad);
+  const std::vector<RigidGroup> groups = rigid_groups(r);
+  body_of_link_.assign(r.links.size(), kNone);
+  group_root_of_link_.assign(r.links.size(), 0);
+  link_in_group_root_.assign(r.links.size(), Eigen::Isometry3d::Identity());
+  dWorldID world = world_.get();
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const RigidGroup& group = groups[g];
-    const Eigen::Isometry3d& root_pose = a.initial_link_poses_[group.root_link];
+    const Eigen::Isometry3d& root_pose = initial_link_poses_[group.root_link];
     for (std::size_t l : group.links) {
-      a.group_root_of_link_[l] = group.root_link;
-      a.link_in_group_root_[l] = root_pose.inverse() * a.initial_link_poses_[l];
+      group_root_of_link_[l] = group.root_link;
+      link_in_group_root_[l] = root_pose.inverse() * initial_link_poses_[l];
     }
     if (g == 0) continue;   // the root group is the world: no body
     const std::string& name = r.links[group.root_link].name;
     const JointDescription& moved_by = r.joints[*r.links[group.root_link].parent_joint];
     if (!group.mass)
-      return Result::failure(where + "link " + name + " is moved by joint " + moved_by.name +
-                             " but has no mass (give it an <inertial> or a closed geometry)");
-    if (auto why = check_physical(*group.mass))
-      return Result::failure(where + "link " + name + ": " + *why);
+      return where + "link " + name + " is moved by joint " + moved_by.name +
+             " but has no mass (give it an <inertial> or a closed geometry)";
+    if (auto why = check_physical(*group.mass)) return where + "link " + name + ": " + *why;
     const MassProperties& m = *group.mass;
     dMass mass;
     dMassSetZero(&mass);
@@ -136,11 +146,10 @@ OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
     // moved to the COM (same axes).
     dMassSetParameters(&mass, m.mass_kg, 0.0, 0.0, 0.0, i(0, 0), i(1, 1), i(2, 2), i(0, 1),
                        i(0, 2), i(1, 2));
-    if (dMassCheck(&mass) == 0)
-      return Result::failure(where + "link " + name + ": ODE rejects its mass properties");
+    if (dMassCheck(&mass) == 0) return where + "link " + name + ": ODE rejects its mass properties";
     Body body;
     body.handle.reset(dBodyCreate(world));
-    if (!body.handle) return Result::failure("dBodyCreate failed");
+    if (!body.handle) return std::string("dBodyCreate failed");
     body.mass_kg = m.mass_kg;
     body.inertia_kg_m2 = i;
     body.com_in_root_m = m.com_m;
@@ -155,28 +164,33 @@ OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
       rot[4 * row + 3] = 0.0;
     }
     dBodySetRotation(b, rot);
-    for (std::size_t l : group.links) a.body_of_link_[l] = a.bodies_.size();
-    a.bodies_.push_back(std::move(body));
+    for (std::size_t l : group.links) body_of_link_[l] = bodies_.size();
+    bodies_.push_back(std::move(body));
   }
+  return std::nullopt;
+}
 
-  a.hinge_of_joint_.assign(r.joints.size(), kNone);
+// One ODE hinge per moving joint, with the bound on the inertia it drives.
+std::optional<std::string> OdeArticulatedArm::create_hinges(std::span<const double> initial_positions_rad) {
+  const RobotDescription& r = robot_;
+  dWorldID world = world_.get();
+  hinge_of_joint_.assign(r.joints.size(), kNone);
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const JointDescription& jd = r.joints[j];
     if (!jd.moves()) continue;
     Hinge h;
     h.joint = j;
-    h.child_body = a.body_of_link_[jd.child_link];
-    const std::size_t parent_body = a.body_of_link_[jd.parent_link];
+    h.child_body = body_of_link_[jd.child_link];
+    const std::size_t parent_body = body_of_link_[jd.parent_link];
     h.position_rad = initial_positions_rad[j];
     h.target_rad = h.position_rad;
     h.handle.reset(dJointCreateHinge(world, nullptr));
-    if (!h.handle) return Result::failure("dJointCreateHinge failed");
+    if (!h.handle) return std::string("dJointCreateHinge failed");
     dJointID hj = h.handle.get();
     // body1 = child, body2 = parent (0 = the world): ODE's hinge angle and rate are then those of
     // the child relative to the parent about +axis, the URDF's convention.
-    dJointAttach(hj, a.bodies_[h.child_body].handle.get(),
-                 parent_body == kNone ? nullptr : a.bodies_[parent_body].handle.get());
-    const Eigen::Isometry3d& child_pose = a.initial_link_poses_[jd.child_link];
+    dJointAttach(hj, bodies_[h.child_body].handle.get(), parent_body == kNone ? nullptr : bodies_[parent_body].handle.get());
+    const Eigen::Isometry3d& child_pose = initial_link_poses_[jd.child_link];
     const Eigen::Vector3d anchor = child_pose.translation();
     const Eigen::Vector3d axis = child_pose.linear() * jd.axis;
     dJointSetHingeAnchor(hj, anchor.x(), anchor.y(), anchor.z());
@@ -188,20 +202,19 @@ OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
     h.ode_angle_rad = dJointGetHingeAngle(hj);
 
     for (std::size_t l = 0; l < r.links.size(); ++l) {
-      const bool starts_body = a.body_of_link_[l] != kNone && a.group_root_of_link_[l] == l;
+      const bool starts_body = body_of_link_[l] != kNone && group_root_of_link_[l] == l;
       if (!starts_body || !is_descendant(r, l, jd.child_link)) continue;
-      const std::size_t bi = a.body_of_link_[l];
+      const std::size_t bi = body_of_link_[l];
       h.distal_bodies.push_back(bi);
-      const Body& body = a.bodies_[bi];
+      const Body& body = bodies_[bi];
       const double reach = path_length_m(r, l, jd.child_link) + body.com_in_root_m.norm();
-      const double largest_moment =
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(body.inertia_kg_m2).eigenvalues()[2];
+      const double largest_moment = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(body.inertia_kg_m2).eigenvalues()[2];
       h.inertia_bound_kg_m2 += body.mass_kg * reach * reach + largest_moment;
     }
-    a.hinge_of_joint_[j] = a.hinges_.size();
-    a.hinges_.push_back(std::move(h));
+    hinge_of_joint_[j] = hinges_.size();
+    hinges_.push_back(std::move(h));
   }
-  return Result::success(std::move(arm));
+  return std::nullopt;
 }
 
 const OdeArticulatedArm::Hinge& OdeArticulatedArm::hinge(std::size_t joint) const {

@@ -82,6 +82,11 @@ class OdeArticulatedArm {
   Eigen::Isometry3d link_pose(std::size_t link) const;   // in the root (world) frame
 
  private:
+  // build()'s parts; each returns the reason when it fails.
+  std::optional<std::string> create_world(const Options& options);
+  std::optional<std::string> create_bodies(std::span<const double> initial_positions_rad);
+  std::optional<std::string> create_hinges(std::span<const double> initial_positions_rad);
+
   struct Body {
     OdeBodyHandle handle;
     double mass_kg = 0.0;
