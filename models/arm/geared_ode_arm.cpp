@@ -134,12 +134,8 @@ StepResult GearedOdeArm::advance_to(double t_end_s, std::span<const double> volt
   if (auto why = check_advance_inputs(t_s_, t_end_s, voltages_v, driven_.size()))
     return fail(*why);
   if (t_end_s == t_s_) return StepResult::success(t_s_);
-  const double t0 = t_s_;
-  const long n = internal_step_count(t0, t_end_s, h_s_);
-  for (long k = 1; k <= n; ++k) {
-    const double t_b = internal_step_end(t0, t_end_s, k, n);
-    if (auto why = step(t_s_, t_b, voltages_v)) return fail(*why);
-    t_s_ = t_b;
+  if (auto why = for_each_internal_step(t_s_, t_end_s, h_s_, [&](double t_a, double t_b) { return step(t_a, t_b, voltages_v); })) {
+    return fail(*why);
   }
   return StepResult::success(t_s_);
 }

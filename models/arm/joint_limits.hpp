@@ -24,6 +24,21 @@ long internal_step_count(double t_s, double t_end_s, double h_s);
 // last one is t_end_s exactly.
 double internal_step_end(double t0_s, double t_end_s, long k, long n);
 
+// advance_to()'s loop, shared by the arms: runs step(t_a, t_b) over the internal steps of
+// [t_s, t_end_s] and moves t_s to each step's end; stops at the first step that returns a
+// failure reason, and returns it (nothing when every step succeeded).
+template <class Step>
+std::optional<std::string> for_each_internal_step(double& t_s, double t_end_s, double h_s, Step&& step) {
+  const double t0 = t_s;
+  const long n = internal_step_count(t0, t_end_s, h_s);
+  for (long k = 1; k <= n; ++k) {
+    const double t_b = internal_step_end(t0, t_end_s, k, n);
+    if (std::optional<std::string> why = step(t_s, t_b)) return why;
+    t_s = t_b;
+  }
+  return std::nullopt;
+}
+
 // Why the inputs of advance_to() are unusable, or nothing.
 std::optional<std::string> check_advance_inputs(double t_s, double t_end_s,
                                                 std::span<const double> voltages_v,

@@ -69,23 +69,19 @@ StepResult MotorOnlyArm::advance_to(double t_end_s, std::span<const double> volt
   if (auto why = check_advance_inputs(t_s_, t_end_s, voltages_v, driven_.size()))
     return fail(*why);
   if (t_end_s == t_s_) return StepResult::success(t_s_);
-  const double t0 = t_s_;
-  const long n = internal_step_count(t0, t_end_s, h_s_);
-  for (long k = 1; k <= n; ++k) {
-    const double t_b = internal_step_end(t0, t_end_s, k, n);
+  auto step = [&](double t_a, double t_b) -> std::optional<std::string> {
     for (std::size_t i = 0; i < driven_.size(); ++i) {
       Driven& d = driven_[i];
       const double q_a = link_angle_rad(i);
       // No arm: nothing loads the motor (τ_load = 0), nothing pulls it down.
       const StepResult r = d.drive.advance_to(t_b, voltages_v[i], 0.0);
-      if (!r) return fail("driven joint " + d.name + ": motor: " + r.reason);
+      if (!r) return "driven joint " + d.name + ": motor: " + r.reason;
       note_speed(d.report, link_speed_rad_s(i), d.speed_limit_rad_s);
-      if (auto why = position_limit_crossing(d.name, d.lower_rad, d.upper_rad, t_s_, q_a, t_b,
-                                             link_angle_rad(i)))
-        return fail(*why);
+      if (auto why = position_limit_crossing(d.name, d.lower_rad, d.upper_rad, t_a, q_a, t_b, link_angle_rad(i))) return why;
     }
-    t_s_ = t_b;
-  }
+    return std::nullopt;
+  };
+  if (auto why = for_each_internal_step(t_s_, t_end_s, h_s_, step)) return fail(*why);
   return StepResult::success(t_s_);
 }
 
