@@ -1,8 +1,10 @@
 #include "engine/run/bhattacharyya/planner_experiment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
+#include <utility>
 
 #include "engine/kernel/random.hpp"
 #include "engine/run/bhattacharyya/arm_motion.hpp"
@@ -117,7 +119,7 @@ ordered_json follow_on_ode_arm(const scenario::Scenario& sc, const ctl::PlannedT
   j["copper_loss_j"] = end.motor_resistive_loss_j - start.motor_resistive_loss_j;
   j["gear_loss_j"] = end.gear_loss_j - start.gear_loss_j;
   j["drive_work_on_links_j"] = end.drive_work_on_links_j - start.drive_work_on_links_j;
-  summary += "ODE arm along the first plan (" + format_double("%.1f", plan.duration_s()) + " s): max tracking error theta " +
+  summary += "max tracking error theta " +
              format_double("%.3f", j["max_tracking_error_deg"][0].get<double>()) + " deg, phi " +
              format_double("%.3f", j["max_tracking_error_deg"][1].get<double>()) + " deg\n";
   summary += "  integral of E dt (J s): planner objective " + format_double("%.3f", plan.total_energy_integral_J_s) + ", model on the 1 ms ticks " +
@@ -139,7 +141,7 @@ ExperimentOutput run_planner(const scenario::Scenario& sc, const Progress& progr
   const ctl::PlannerOptions options = to_planner_options(p);
   const std::vector<ctl::ArmPose> via = via_points(p);
   ExperimentOutput out;
-  out.trials_csv = "optimizer,run,energy_j_s,evaluations,iterations_max,stalled_segments,status\n";
+  out.trials_csv = "optimizer,run,energy_j_s,evaluations,iterations_max,stalled_segments,segments_beyond_limits,status\n";
   out.metrics["scenario"] = sc.name;
   out.metrics["experiment"] = "bhattacharyya/planner";
   out.metrics["seed"] = sc.seed;
@@ -147,17 +149,24 @@ ExperimentOutput run_planner(const scenario::Scenario& sc, const Progress& progr
   out.metrics["segment_duration_s"] = p.segment_duration;
   out.metrics["energy_model"] = p.energy_model;
   out.metrics["runs"] = p.runs;
+  out.metrics["limits_enforced"] = p.limits.enforce;
   out.summary = sc.name + " (bhattacharyya/planner), seed " + std::to_string(sc.seed) + ": " + std::to_string(via.size() - 1) + " segments of " +
                 format_double("%g", p.segment_duration) + " s, " + p.energy_model + " energy model, " + std::to_string(p.runs) +
-                " runs per optimiser\n";
+                " runs per optimiser, joint limits " +
+                (p.limits.enforce ? "[" + format_double("%g", p.limits.lower) + ", " + format_double("%g", p.limits.upper) + "] deg and " +
+                                        format_double("%g", p.limits.speed) + " deg/s enforced"
+                                  : std::string("not enforced (the paper's criterion)")) +
+                "\n";
   out.summary += "Table 4: energy (sum of F_K, J s) mean +- sd, objective evaluations per segment (per run) | paper energy, evaluations\n";
   ordered_json table = ordered_json::object();
-  std::vector<ctl::PlannedTrajectory> first_plans;
+  std::vector<std::pair<std::string, ctl::PlannedTrajectory>> first_plans;  // each optimiser's run 0
   const std::int64_t total = static_cast<std::int64_t>(p.optimizers.size()) * p.runs;
   std::int64_t done = 0;
   for (const std::string& name : p.optimizers) {
     std::vector<double> energy, evaluations, evaluations_per_segment;
     int failed = 0;
+    std::int64_t beyond_limits = 0;
+    double worst_excess_angle_deg = 0.0, worst_excess_speed_deg_s = 0.0;
     for (std::int64_t r = 0; r < p.runs; ++r) {
       report(progress, "planner runs", done++, total);
       kernel::RandomStream rng(kernel::StreamKey{.seed = sc.seed, .trial = static_cast<std::uint64_t>(r), .path = "planner/" + name});
@@ -183,16 +192,24 @@ ExperimentOutput run_planner(const scenario::Scenario& sc, const Progress& progr
       } else {
         ++failed;
       }
-      if (r == 0) first_plans.push_back(plan);
+      if (r == 0) first_plans.emplace_back(name, plan);
+      beyond_limits += plan.segments_beyond_limits;
+      for (const auto& seg : plan.segments) {
+        worst_excess_angle_deg = std::max(worst_excess_angle_deg, seg.limit_excess.angle_rad * 180.0 / ctl::kPi);
+        worst_excess_speed_deg_s = std::max(worst_excess_speed_deg_s, seg.limit_excess.speed_rad_s * 180.0 / ctl::kPi);
+      }
       out.trials_csv += name + "," + std::to_string(r) + "," + (finite ? format_double("%.9g", plan.total_energy_integral_J_s) : std::string()) + "," +
                         std::to_string(plan.total_objective_evaluations) + "," + std::to_string(iterations_max) + "," + std::to_string(stalled) + "," +
-                        status + "\n";
+                        std::to_string(plan.segments_beyond_limits) + "," + status + "\n";
     }
     ordered_json row;
     row["energy_j_s"] = to_json(moments(energy));
     row["evaluations_per_run"] = to_json(moments(evaluations));
     row["evaluations_per_segment"] = moments(evaluations_per_segment).mean;
     row["failed_runs"] = failed;
+    row["segments_beyond_limits"] = beyond_limits;
+    row["worst_excess_angle_deg"] = worst_excess_angle_deg;
+    row["worst_excess_speed_deg_s"] = worst_excess_speed_deg_s;
     const std::string paper_name = name == "de_conventional" ? std::string("de") : name;
     if (const PaperOptimizer* paper = paper_row(paper_name)) {
       row["paper"] = ordered_json{{"energy", paper->energy}, {"evaluations", paper->evaluations}};
@@ -206,12 +223,31 @@ ExperimentOutput run_planner(const scenario::Scenario& sc, const Progress& progr
       out.summary += "  |  " + format_double("%.4g", paper->energy) + ", " + format_double("%.0f", paper->evaluations);
     }
     if (failed > 0) out.summary += "  (" + std::to_string(failed) + " runs failed)";
+    if (beyond_limits > 0) {
+      out.summary += "  (" + std::to_string(beyond_limits) + " segments beyond the limits, at worst by " + format_double("%.3g", worst_excess_angle_deg) +
+                     " deg and " + format_double("%.3g", worst_excess_speed_deg_s) + " deg/s)";
+    }
     out.summary += "\n";
   }
   report(progress, "planner runs", total, total);
   out.metrics["optimizers"] = std::move(table);
-  if (p.ode_arm && !first_plans.empty() && !first_plans.front().segments.empty()) {
-    out.metrics["ode_arm"] = follow_on_ode_arm(sc, first_plans.front(), out.summary);
+  // The ODE arm follows the first optimiser's run 0, or with the limits enforced the first run 0
+  // that keeps them (a plan beyond them is one the motors are not asked to follow).
+  const std::pair<std::string, ctl::PlannedTrajectory>* followed = nullptr;
+  for (const auto& candidate : first_plans) {
+    if (candidate.second.segments.empty()) continue;
+    if (!p.limits.enforce || candidate.second.segments_beyond_limits == 0) {
+      followed = &candidate;
+      break;
+    }
+  }
+  if (p.ode_arm && followed != nullptr) {
+    out.summary += "ODE arm along " + followed->first + "'s run 0 (" + format_double("%.1f", followed->second.duration_s()) + " s): ";
+    out.metrics["ode_arm"] = follow_on_ode_arm(sc, followed->second, out.summary);
+    out.metrics["ode_arm"]["plan"] = followed->first;
+  } else if (p.ode_arm) {
+    out.summary += "ODE arm: no optimiser's run 0 keeps the joint limits; nothing followed\n";
+    out.metrics["ode_arm"] = ordered_json{{"status", "skipped"}, {"reason", "no run 0 within the joint limits"}};
   }
   return out;
 }

@@ -33,6 +33,11 @@ ctl::PlannerOptions to_planner_options(const scenario::bhattacharyya::PlannerCon
   o.energy_model = to_energy_model(c.energy_model);
   o.search_box.search_half_width_factor = c.search_half_width_factor;
   o.quadrature.absolute_tolerance = c.quadrature_tolerance;
+  o.limits.enforce = c.limits.enforce;
+  o.limits.lower_rad = c.limits.lower * ctl::kPi / 180.0;
+  o.limits.upper_rad = c.limits.upper * ctl::kPi / 180.0;
+  o.limits.speed_rad_s = c.limits.speed * ctl::kPi / 180.0;
+  o.limits.penalty_J_s = c.limits.penalty;
   return o;
 }
 

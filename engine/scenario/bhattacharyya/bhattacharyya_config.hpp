@@ -238,6 +238,30 @@ void visit_fields(V& v, IwoConfig& c) {
   v.number("final_sd", c.final_sd, {.min = 0, .min_exclusive = true, .max = 10, .doc = "sigma_final as a fraction of the box width (our choice)"});
 }
 
+struct JointLimitsConfig {
+  bool enforce = true;
+  double lower = 0.0;
+  double upper = 120.0;
+  double speed = 45.0;
+  double penalty = 1000.0;
+  bool operator==(const JointLimitsConfig&) const = default;
+};
+
+template <class V>
+void visit_fields(V& v, JointLimitsConfig& c) {
+  v.boolean("enforce", c.enforce,
+            {.doc = "Keep every planned segment inside the arm's joint and speed limits, by an exact penalty on eq. (7) (our addition: the "
+                    "paper's criterion is unconstrained, and its free optimum swings the arm at about 300 deg/s, which the ODE arm's motors "
+                    "cannot follow; false = the paper's criterion as printed)"});
+  v.number("lower", c.lower, {.unit = "deg", .min = -180, .max = 180, .doc = "Lowest angle of either joint (robots/bhattacharyya_2dof.urdf: 0)"});
+  v.number("upper", c.upper, {.unit = "deg", .min = -180, .max = 360, .doc = "Highest angle of either joint (the URDF: 120)"});
+  v.number("speed", c.speed, {.unit = "deg/s", .min = 0, .min_exclusive = true, .max = 3600, .doc = "Highest joint speed (the URDF: 45)"});
+  v.number("penalty", c.penalty,
+           {.unit = "J*s per rad or rad/s", .min = 0, .min_exclusive = true, .max = 1e9,
+            .doc = "Weight of the excess beyond a limit added to F_K (above the constraint's multiplier, a few J s per rad/s here, the "
+                   "penalised minimum is the constrained one)"});
+}
+
 struct PlannerConfig {
   std::vector<double> via_theta{20, 20, 20, 20, 20, 30, 40, 50, 60, 70, 80, 90};
   std::vector<double> via_phi{25, 35, 45, 55, 60, 60, 60, 60, 60, 60, 60, 60};
@@ -246,6 +270,7 @@ struct PlannerConfig {
   ArmModelConfig arm;
   double search_half_width_factor = 20.0;
   double quadrature_tolerance = 1e-6;
+  JointLimitsConfig limits;
   std::vector<std::string> optimizers{"de", "de_conventional", "pso", "iwo"};
   DeConfig de;
   PsoConfig pso;
@@ -277,6 +302,7 @@ void visit_fields(V& v, PlannerConfig& c) {
   v.number("quadrature_tolerance", c.quadrature_tolerance,
            {.unit = "J*s", .min = 1e-15, .max = 1,
             .doc = "Absolute tolerance of the adaptive Simpson quadrature of eq. (7) (default 1e-6, the default of MATLAB's quad, the adaptive Simpson routine of MATLAB 7.9 that the paper ran)"});
+  v.section("limits", c.limits, {.doc = "The arm's joint and speed limits every planned segment keeps (not in the paper)."});
   v.string_list("optimizers", c.optimizers,
                 {.choices = kOptimizerChoices, .unique = true, .min_size = 1, .max_size = 4,
                  .doc = "Table 4's: de (F as printed), de_conventional (F = de.conventional_scale_factor), pso, iwo"});

@@ -99,7 +99,32 @@ void check_cross_fields(const Tree& tree, const Scenario& s) {
   if (p.iwo.final_sd > p.iwo.initial_sd) {
     fail(tree, "planner.iwo.final_sd", "at most planner.iwo.initial_sd (" + format_number(p.iwo.initial_sd) + ")", format_number(p.iwo.final_sd));
   }
+  if (!(p.limits.lower < p.limits.upper)) {
+    fail(tree, "planner.limits.upper", "above planner.limits.lower (" + format_number(p.limits.lower) + " deg)", format_number(p.limits.upper));
+  }
   const OnlineConfig& o = b.online;
+  // With the limits enforced, a pose the arm must reach has to lie inside them.
+  if (p.limits.enforce) {
+    auto inside = [&](const std::string& key, const std::vector<double>& angles) {
+      for (double a : angles) {
+        if (a < p.limits.lower || a > p.limits.upper) {
+          fail(tree, key,
+               "angles inside planner.limits [" + format_number(p.limits.lower) + ", " + format_number(p.limits.upper) +
+                   "] deg, or planner.limits.enforce: false",
+               format_number(a));
+        }
+      }
+    };
+    if (s.experiment == Experiment::kBhattacharyyaPlanner) {
+      inside("planner.via_theta", p.via_theta);
+      inside("planner.via_phi", p.via_phi);
+    }
+    if (s.experiment == Experiment::kBhattacharyyaOnline) {
+      inside("online.target_theta", o.target_theta);
+      inside("online.target_phi", o.target_phi);
+      inside("online.start", o.start);
+    }
+  }
   if (o.target_phi.size() != o.target_theta.size()) {
     fail(tree, "online.target_phi", "as many values as online.target_theta (" + std::to_string(o.target_theta.size()) + ")",
          std::to_string(o.target_phi.size()) + " values");

@@ -43,6 +43,15 @@ class CubicSegment {
   double c3_rad_s3() const { return c3_; }
   double end_velocity_rad_s() const { return at(duration_s_).velocity_rad_s; }
 
+  // The extremes over [0, T], exact: the angle's at the ends and at the roots of the velocity
+  // inside, the speed's at the ends and where the acceleration vanishes inside.
+  struct Extremes {
+    double min_angle_rad = 0.0;
+    double max_angle_rad = 0.0;
+    double max_speed_rad_s = 0.0;
+  };
+  Extremes extremes() const;
+
  private:
   CubicSegment(double c0, double c1, double c2, double c3, double duration_s)
       : c0_(c0), c1_(c1), c2_(c2), c3_(c3), duration_s_(duration_s) {}

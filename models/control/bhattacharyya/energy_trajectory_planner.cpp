@@ -24,6 +24,28 @@ void validate_boundary(const SegmentBoundary& b) {
 
 }  // namespace
 
+void JointLimits::validate() const {
+  if (!std::isfinite(lower_rad) || !std::isfinite(upper_rad) || !(lower_rad < upper_rad)) {
+    throw std::invalid_argument("energy trajectory: joint limits need finite lower < upper");
+  }
+  if (!std::isfinite(speed_rad_s) || !(speed_rad_s > 0.0)) {
+    throw std::invalid_argument("energy trajectory: the speed limit must be finite and > 0 rad/s");
+  }
+  if (!std::isfinite(penalty_J_s) || !(penalty_J_s > 0.0)) {
+    throw std::invalid_argument("energy trajectory: the limits' penalty must be finite and > 0 J s");
+  }
+}
+
+LimitExcess limit_excess(const ArmCubicSegment& segment, const JointLimits& limits) {
+  LimitExcess out;
+  for (const CubicSegment* joint : {&segment.theta, &segment.phi}) {
+    const CubicSegment::Extremes e = joint->extremes();
+    out.angle_rad += std::max(0.0, limits.lower_rad - e.min_angle_rad) + std::max(0.0, e.max_angle_rad - limits.upper_rad);
+    out.speed_rad_s += std::max(0.0, e.max_speed_rad_s - limits.speed_rad_s);
+  }
+  return out;
+}
+
 ArmCubicSegment SegmentBoundary::segment(double a3_rad_s3, double b3_rad_s3) const {
   return {CubicSegment::from_boundary(start.theta_rad, start_theta_velocity_rad_s, end.theta_rad,
                                       duration_s, a3_rad_s3),
@@ -33,15 +55,18 @@ ArmCubicSegment SegmentBoundary::segment(double a3_rad_s3, double b3_rad_s3) con
 
 SegmentEnergyObjective::SegmentEnergyObjective(const TwoLinkArmGeometry& arm, EnergyModel model,
                                                const SegmentBoundary& boundary,
-                                               const numerics::AdaptiveSimpsonOptions& quadrature)
+                                               const numerics::AdaptiveSimpsonOptions& quadrature,
+                                               const JointLimits& limits)
     : arm_(arm),
       model_(model),
       boundary_(boundary),
       quadrature_(quadrature),
+      limits_(limits),
       counters_(std::make_shared<Counters>()) {
   arm_.validate();
   quadrature_.validate();
   validate_boundary(boundary_);
+  if (limits_.enforce) limits_.validate();
 }
 
 double SegmentEnergyObjective::energy_J(double a3_rad_s3, double b3_rad_s3, double t_s) const {
@@ -73,7 +98,10 @@ numerics::Objective SegmentEnergyObjective::as_objective() const {
       throw std::invalid_argument("energy trajectory: the objective takes (a3, b3), got " +
                                   std::to_string(x.size()) + " values");
     }
-    return self.integrate(x(0), x(1)).value;
+    const double energy = self.integrate(x(0), x(1)).value;
+    if (!self.limits_.enforce) return energy;
+    const LimitExcess e = self.excess(x(0), x(1));
+    return energy + self.limits_.penalty_J_s * (e.angle_rad + e.speed_rad_s);
   };
 }
 
@@ -124,7 +152,7 @@ PlannedSegment plan_segment(const TwoLinkArmGeometry& arm, const SegmentBoundary
   PlannedSegment out;
   out.boundary = boundary;
   const SegmentEnergyObjective objective(arm, options.energy_model, out.boundary,
-                                         options.quadrature);
+                                         options.quadrature, options.limits);
   out.search_bounds = segment_search_bounds(out.boundary, options.search_box);
   out.optimization = optimizer(objective.as_objective(), out.search_bounds);
   const Eigen::VectorXd& best = out.optimization.best_point;
@@ -142,6 +170,7 @@ PlannedSegment plan_segment(const TwoLinkArmGeometry& arm, const SegmentBoundary
   const numerics::QuadratureResult q = objective.integrate(out.a3_rad_s3, out.b3_rad_s3);
   out.energy_integral_J_s = q.value;
   out.quadrature_tolerance_met = q.tolerance_met;
+  out.limit_excess = limit_excess(out.segment, options.limits);
   out.integrand_evaluations = objective.integrand_evaluations();
   return out;
 }
@@ -176,6 +205,7 @@ PlannedTrajectory plan_energy_trajectory(const TwoLinkArmGeometry& arm,
     plan.total_energy_integral_J_s += out.energy_integral_J_s;
     plan.total_objective_evaluations += out.optimization.evaluations;
     plan.total_integrand_evaluations += out.integrand_evaluations;
+    plan.segments_beyond_limits += out.limit_excess.within() ? 0 : 1;
     plan.segments.push_back(out);
   }
   return plan;

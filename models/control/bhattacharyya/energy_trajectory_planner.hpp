@@ -71,14 +71,41 @@ inline numerics::AdaptiveSimpsonOptions planner_quadrature_defaults() {
   return o;
 }
 
+// The joint limits a plan must keep (NOT in the paper, whose criterion is unconstrained). Left
+// free, the optimum of eq. (7) swings the arm far and fast: the potential term rewards leaving
+// a segment quickly (see the header comment), so along Fig. 5's path the unconstrained plans reach
+// joint speeds near 300 deg/s, which no motor of the arm follows (bhattacharyya/planner's ODE
+// arm). With `enforce`, the optimiser minimises the exact L1 penalty function
+//   F_K(a3, b3) + penalty * sum over both joints (angle beyond [lower, upper] + speed beyond speed)
+// with the excesses the cubic's exact extremes over [0, T] (CubicSegment::extremes): for a
+// penalty above the constraint's Lagrange multiplier (F_K changes by a few J s per rad/s of peak
+// speed here; the default is 1000 J s per rad or rad/s) its minimum is the constrained optimum.
+// The defaults are those of robots/bhattacharyya_2dof.urdf: [0, 120] deg and 45 deg/s.
+struct JointLimits {
+  bool enforce = false;
+  double lower_rad = 0.0;
+  double upper_rad = 120.0 * kPi / 180.0;
+  double speed_rad_s = 45.0 * kPi / 180.0;
+  double penalty_J_s = 1000.0;  // per rad beyond an angle limit and per rad/s beyond the speed
+  void validate() const;        // throws std::invalid_argument naming the field
+};
+// How far a segment goes beyond the limits (0 inside), both joints summed.
+struct LimitExcess {
+  double angle_rad = 0.0;
+  double speed_rad_s = 0.0;
+  bool within() const { return angle_rad == 0.0 && speed_rad_s == 0.0; }
+};
+LimitExcess limit_excess(const ArmCubicSegment& segment, const JointLimits& limits);
+
 // F_K(a3, b3) of eq. (7) for one segment. Copies are cheap and share the evaluation counter.
 class SegmentEnergyObjective {
  public:
-  // Throws std::invalid_argument for an invalid geometry, quadrature options or boundary.
+  // Throws std::invalid_argument for an invalid geometry, quadrature options, boundary or limits.
   SegmentEnergyObjective(const TwoLinkArmGeometry& arm, EnergyModel model,
                          const SegmentBoundary& boundary,
                          const numerics::AdaptiveSimpsonOptions& quadrature =
-                             planner_quadrature_defaults());
+                             planner_quadrature_defaults(),
+                         const JointLimits& limits = {});
 
   // E(t) of the segment with coefficients (a3, b3), J.
   double energy_J(double a3_rad_s3, double b3_rad_s3, double t_s) const;
@@ -87,8 +114,11 @@ class SegmentEnergyObjective {
   double energy_integral_J_s(double a3_rad_s3, double b3_rad_s3) const {
     return integrate(a3_rad_s3, b3_rad_s3).value;
   }
-  // The same as an optimiser's objective of x = (a3, b3).
+  // The optimiser's objective of x = (a3, b3): F_K, plus the limits' penalty when enforced.
   numerics::Objective as_objective() const;
+  LimitExcess excess(double a3_rad_s3, double b3_rad_s3) const {
+    return limit_excess(boundary_.segment(a3_rad_s3, b3_rad_s3), limits_);
+  }
 
   const SegmentBoundary& boundary() const { return boundary_; }
   // Integrand evaluations and integrals (objective calls) so far, all copies together.
@@ -104,6 +134,7 @@ class SegmentEnergyObjective {
   EnergyModel model_;
   SegmentBoundary boundary_;
   numerics::AdaptiveSimpsonOptions quadrature_;
+  JointLimits limits_;
   std::shared_ptr<Counters> counters_;
 };
 
@@ -120,6 +151,7 @@ struct PlannerOptions {
   EnergyModel energy_model = EnergyModel::kDerived;
   numerics::AdaptiveSimpsonOptions quadrature = planner_quadrature_defaults();
   SearchBoxOptions search_box;
+  JointLimits limits;  // not enforced unless asked (the paper's criterion is unconstrained)
 };
 
 using SegmentOptimizer = std::function<numerics::OptimizationResult(
@@ -131,6 +163,7 @@ struct PlannedSegment {
   double a3_rad_s3 = 0.0;
   double b3_rad_s3 = 0.0;
   double energy_integral_J_s = 0.0;  // F_K at the chosen (a3, b3), recomputed by the planner
+  LimitExcess limit_excess;          // of the chosen segment against PlannerOptions::limits
   bool quadrature_tolerance_met = true;
   numerics::SearchBounds search_bounds;
   numerics::OptimizationResult optimization;  // as the optimiser returned it
@@ -142,6 +175,7 @@ struct PlannedTrajectory {
   double total_energy_integral_J_s = 0.0;   // sum of the segments' F_K, J s
   std::int64_t total_objective_evaluations = 0;  // the optimisers' counts (Table 4's measure)
   std::int64_t total_integrand_evaluations = 0;
+  int segments_beyond_limits = 0;  // segments with a nonzero limit_excess
   double duration_s() const;
   // theta, phi and their derivatives at t in [0, n T] (clamped; at a via-point the later segment).
   ArmMotion motion_at(double t_s) const;

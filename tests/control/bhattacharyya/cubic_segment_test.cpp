@@ -3,6 +3,7 @@
 // derivatives.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,6 +44,49 @@ TEST(CubicSegment, RestToRestCubicIsTheSpecialA3) {
   EXPECT_NEAR(s.c2_rad_s2(), 3.0 * (q1 - q0) / (T * T), 1e-12);
   EXPECT_NEAR(s.end_velocity_rad_s(), 0.0, 1e-12);
   EXPECT_NEAR(s.at(T / 2).angle_rad, 0.5 * (q0 + q1), 1e-14);
+}
+
+// The exact extremes over [0, T] against a dense sampling of the same cubic (the sampled ones can
+// only be inside the exact ones, and come within the sampling's resolution of them).
+TEST(CubicSegment, ExtremesAreThoseOfADenseSampling) {
+  const double T = 0.5;
+  int interior_angle_extremes = 0, interior_speed_extremes = 0;
+  for (const double v0 : {-0.9, 0.0, 0.785}) {
+    for (const double dq : {-0.17, 0.0, 0.17}) {
+      for (const double a3 : {-60.0, -8.0, -2.72, 0.0, 3.0, 45.0}) {  // -2.72: rest to rest over 0.17 rad
+        const CubicSegment s = CubicSegment::from_boundary(0.6, v0, 0.6 + dq, T, a3);
+        const CubicSegment::Extremes e = s.extremes();
+        double lo = s.at(0).angle_rad, hi = lo, speed = 0.0;
+        constexpr int kSamples = 20000;
+        for (int k = 0; k <= kSamples; ++k) {
+          const JointMotion m = s.at(T * k / kSamples);
+          lo = std::min(lo, m.angle_rad);
+          hi = std::max(hi, m.angle_rad);
+          speed = std::max(speed, std::abs(m.velocity_rad_s));
+        }
+        // Within h / 2 of an interior extreme (h = T / 20000) the sampled angle misses it by at most
+        // |q''| h^2 / 8 (v = 0 there), the sampled speed by at most |q'''| h^2 / 8; the acceleration
+        // is linear in t, so its largest magnitude is at an end.
+        const double h = T / kSamples;
+        const double max_acceleration = std::max(std::abs(s.at(0).acceleration_rad_s2), std::abs(s.at(T).acceleration_rad_s2));
+        const double angle_bound = max_acceleration * h * h / 8.0 + 1e-14;
+        const double speed_bound = 6.0 * std::abs(a3) * h * h / 8.0 + 1e-14;
+        EXPECT_LE(e.min_angle_rad, lo + 1e-15);
+        EXPECT_GE(e.max_angle_rad, hi - 1e-15);
+        EXPECT_LE(speed, e.max_speed_rad_s + 1e-15);
+        EXPECT_NEAR(e.min_angle_rad, lo, angle_bound);
+        EXPECT_NEAR(e.max_angle_rad, hi, angle_bound);
+        EXPECT_NEAR(e.max_speed_rad_s, speed, speed_bound);
+        const double ends_lo = std::min(s.at(0).angle_rad, s.at(T).angle_rad);
+        interior_angle_extremes += e.min_angle_rad < ends_lo - 1e-6;
+        interior_speed_extremes +=
+            e.max_speed_rad_s > std::max(std::abs(v0), std::abs(s.end_velocity_rad_s())) + 1e-6;
+      }
+    }
+  }
+  // The cases include extremes inside the segment, not only at its ends.
+  EXPECT_GT(interior_angle_extremes, 5);
+  EXPECT_GE(interior_speed_extremes, 2);
 }
 
 TEST(CubicSegment, RefusesBadInput) {

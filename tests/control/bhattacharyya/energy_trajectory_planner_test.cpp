@@ -4,6 +4,7 @@
 // via-point, the totals) with a simple deterministic optimiser written here for the test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -171,6 +172,52 @@ TEST(EnergyTrajectoryPlanner, ChainsSegmentsWithContinuousVelocity) {
                   s.search_bounds.upper(0), s.search_bounds.upper(1));
     }
   }
+}
+
+// The joint limits (not in the paper): unconstrained, the energy optimum of Fig. 5's path moves
+// a joint far beyond the arm's 45 deg/s; with the exact penalty every segment keeps the limits,
+// at an F_K at least the unconstrained one (a constrained minimum cannot be lower).
+TEST(EnergyTrajectoryPlanner, EnforcedLimitsKeepEverySegmentInsideThem) {
+  const TwoLinkArmGeometry arm;
+  std::vector<ArmPose> via;
+  for (const auto& p : std::vector<std::pair<double, double>>{{20, 25}, {20, 35}, {20, 45}, {20, 55}, {20, 60}, {30, 60}, {40, 60}}) {
+    via.push_back(ArmPose::from_deg(p.first, p.second));
+  }
+  PlannerOptions free_options;
+  const PlannedTrajectory free_plan = plan_energy_trajectory(arm, via, free_options, grid_golden_newton_2d);
+  PlannerOptions limited = free_options;
+  limited.limits.enforce = true;
+  const PlannedTrajectory limited_plan = plan_energy_trajectory(arm, via, limited, grid_golden_newton_2d);
+  EXPECT_GT(free_plan.segments_beyond_limits, 0);
+  double free_peak = 0.0, limited_peak = 0.0;
+  for (const PlannedSegment& s : free_plan.segments) {
+    free_peak = std::max({free_peak, s.segment.theta.extremes().max_speed_rad_s, s.segment.phi.extremes().max_speed_rad_s});
+  }
+  for (const PlannedSegment& s : limited_plan.segments) {
+    EXPECT_TRUE(s.limit_excess.within()) << s.limit_excess.speed_rad_s << " rad/s beyond";
+    limited_peak = std::max({limited_peak, s.segment.theta.extremes().max_speed_rad_s, s.segment.phi.extremes().max_speed_rad_s});
+  }
+  EXPECT_EQ(limited_plan.segments_beyond_limits, 0);
+  EXPECT_GT(free_peak, 2.0 * limited.limits.speed_rad_s);
+  EXPECT_LE(limited_peak, limited.limits.speed_rad_s + 1e-12);
+  // The first segment starts at rest in both plans: its constrained F_K is not below the free one.
+  EXPECT_GE(limited_plan.segments[0].energy_integral_J_s, free_plan.segments[0].energy_integral_J_s - 1e-9);
+  std::printf("peak joint speed: free %.1f deg/s, limited %.1f deg/s; F %.4f vs %.4f J s\n", free_peak * 180 / kPi,
+              limited_peak * 180 / kPi, free_plan.total_energy_integral_J_s, limited_plan.total_energy_integral_J_s);
+  // The penalty: F_K plus penalty x excess, as documented.
+  const SegmentBoundary b = free_plan.segments[0].boundary;
+  const double a3 = free_plan.segments[0].a3_rad_s3, b3 = free_plan.segments[0].b3_rad_s3;
+  const SegmentEnergyObjective f(arm, EnergyModel::kDerived, b, planner_quadrature_defaults(), limited.limits);
+  const LimitExcess e = f.excess(a3, b3);
+  ASSERT_FALSE(e.within());
+  EXPECT_DOUBLE_EQ(f.as_objective()(Eigen::Vector2d(a3, b3)),
+                   f.energy_integral_J_s(a3, b3) + limited.limits.penalty_J_s * (e.angle_rad + e.speed_rad_s));
+  JointLimits bad = limited.limits;
+  bad.speed_rad_s = 0.0;
+  EXPECT_THROW(SegmentEnergyObjective(arm, EnergyModel::kDerived, b, planner_quadrature_defaults(), bad), std::invalid_argument);
+  bad = limited.limits;
+  bad.upper_rad = bad.lower_rad;
+  EXPECT_THROW(SegmentEnergyObjective(arm, EnergyModel::kDerived, b, planner_quadrature_defaults(), bad), std::invalid_argument);
 }
 
 TEST(EnergyTrajectoryPlanner, PrintedEnergyIsIndefiniteAndItsChainRunsAway) {

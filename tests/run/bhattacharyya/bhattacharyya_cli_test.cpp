@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -144,6 +145,14 @@ TEST(BhattacharyyaPlanner, Table4BesideThePapersAndTheOdeArm) {
   EXPECT_LE(m["optimizers"]["de_conventional"]["energy_j_s"]["mean"].get<double>(),
             m["optimizers"]["de"]["energy_j_s"]["mean"].get<double>() + 1e-9);
   ASSERT_EQ(m["ode_arm"]["status"], "ok") << m["ode_arm"].dump();
+  // With the joint limits enforced (the default) the ODE arm follows the plan: within 2 deg on
+  // both joints (measured: about 0.7 deg along Fig. 5's path), and the ODE bodies' integral of E
+  // within 0.1 % of the model's along the same ticks.
+  EXPECT_EQ(m["limits_enforced"], true);
+  EXPECT_LT(m["ode_arm"]["max_tracking_error_deg"][0].get<double>(), 2.0);
+  EXPECT_LT(m["ode_arm"]["max_tracking_error_deg"][1].get<double>(), 2.0);
+  EXPECT_NEAR(m["ode_arm"]["ode_integral_j_s"].get<double>(), m["ode_arm"]["model_integral_j_s"].get<double>(),
+              1e-3 * m["ode_arm"]["model_integral_j_s"].get<double>());
   // The objective recomputed on the 1 ms ticks agrees with the planner's adaptive Simpson.
   EXPECT_NEAR(m["ode_arm"]["model_integral_j_s"].get<double>(), m["ode_arm"]["planner_objective_j_s"].get<double>(),
               1e-3 * m["ode_arm"]["planner_objective_j_s"].get<double>());
@@ -151,6 +160,18 @@ TEST(BhattacharyyaPlanner, Table4BesideThePapersAndTheOdeArm) {
   const std::string trials = read(out / "trials.csv");
   EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 1 + 4 * 2) << trials;
   EXPECT_NE(r.out.find("Table 4"), std::string::npos) << r.out;
+}
+
+// The paper's criterion as printed (no limits): the free optimum leaves the arm's 45 deg/s.
+TEST(BhattacharyyaPlanner, WithoutTheLimitsThePlansLeaveTheArmsSpeedRange) {
+  const fs::path out = scratch("planner_free") / "run";
+  const CliResult r = cli("run " + kPlanner + kShortPath + " --set planner.limits.enforce=false --set planner.ode_arm=false --set planner.optimizers=[de_conventional] --out " +
+                          out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(read(out / "metrics.json"));
+  EXPECT_EQ(m["limits_enforced"], false);
+  EXPECT_GT(m["optimizers"]["de_conventional"]["segments_beyond_limits"].get<int>(), 0);
+  EXPECT_GT(m["optimizers"]["de_conventional"]["worst_excess_speed_deg_s"].get<double>(), 45.0);
 }
 
 TEST(BhattacharyyaPlanner, SameSeedSameBytes) {
@@ -178,13 +199,17 @@ TEST(BhattacharyyaPlanner, BadInputIsRefusedAndNothingIsWritten) {
       {"planner.de.population=3", "planner.de.population: expected an integer in [4, 10000], got 3"},
       {"planner.de.crossover=1.5", "planner.de.crossover: expected a number in [0, 1], got 1.5"},
       {"planner.arm.upper_mass=3", "planner.arm.upper_mass: expected 2 (the ODE arm's"},
+      {"planner.limits.upper=-10", "planner.limits.upper: expected above planner.limits.lower (0 deg), got -10"},
+      {"planner.limits.upper=80", "planner.via_theta: expected angles inside planner.limits [0, 80] deg, or planner.limits.enforce: false, got 90"},
+      {"planner.limits.speed=0", "planner.limits.speed: expected a number in (0, 3600] (deg/s), got 0"},
   };
   for (const BadPlanner& c : cases) {
     const fs::path out = scratch("bad_planner") / "run";
     const CliResult r = cli("run " + kPlanner + " --set " + c.set + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << c.set;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.set << ": " << r.err;
-    EXPECT_NE(r.err.find(":1:"), std::string::npos) << c.set << ": no file:line:col in " << r.err;
+    // file:line:col of the --set (":1:") or, for a key the --set makes wrong, of that key in the file.
+    EXPECT_TRUE(std::regex_search(r.err, std::regex(":[0-9]+:[0-9]+: "))) << c.set << ": no file:line:col in " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.set;
   }
 }
@@ -258,6 +283,7 @@ TEST(BhattacharyyaOnline, BadInputIsRefusedAndNothingIsWritten) {
       {"online.target_phi=[30]", "online.target_phi: expected as many values as online.target_theta (5)"},
       {"online.start=[20]", "online.start: expected a list of numbers in [0, 120] (deg) with exactly 2 elements"},
       {"online.oracle_accuracy=1.5", "online.oracle_accuracy: expected a number in [0, 1], got 1.5"},
+      {"planner.limits.upper=50", "online.target_theta: expected angles inside planner.limits [0, 50] deg, or planner.limits.enforce: false, got 60"},
   };
   for (const BadPlanner& c : cases) {
     const fs::path out = scratch("bad_online") / "run";
