@@ -5,6 +5,8 @@
   plot.py calibration RUN_DIR --subject 0 --out figs7-9.png   (from `bcisim synth` output)
   plot.py movement RUN_DIR [--movement N] --out fig3.png      (closed-loop run: trace.csv, events.jsonl)
   plot.py ha2021-offline RUN_DIR [--out fig6.png]             (`bcisim evaluate scenarios/ha2021_offline.yaml`)
+  plot.py bhattacharyya-run RUN_DIR [--subject S --run R] [--out fig5.png]   (`bcisim run scenarios/bhattacharyya_online*.yaml`)
+  plot.py bhattacharyya-planner RUN_DIR [--out table4.png]    (`bcisim run scenarios/bhattacharyya_planner.yaml`)
 
 Subcommands register themselves in SUBCOMMANDS below: add `step`, `fig3`, ... by writing an
 `add_<name>_parser(subparsers)` function that sets `func=` and appending it to the list.
@@ -607,7 +609,251 @@ def add_ha2021_offline_parser(subparsers):
     p.set_defaults(func=plot_ha2021_offline)
 
 
-SUBCOMMANDS = [add_root_locus_parser, add_calibration_parser, add_movement_parser, add_ha2021_offline_parser]
+# ---- bhattacharyya-run: Fig. 5 of Bhattacharyya et al. from one run of `bhattacharyya/online` -----
+# Input contract (engine/run/bhattacharyya/online_experiment.cpp): RUN_DIR/metrics.json with
+# experiment "bhattacharyya/online", arm {upper_length_m, fore_length_m}, start_deg [theta, phi],
+# segment_duration_s; RUN_DIR/trials.csv (subject, run, target_theta_deg, target_phi_deg, success,
+# time_s, ...); RUN_DIR/events.jsonl with one "decision" record per 500 ms (subject, run, t_ns,
+# decoded, intended, command, theta_deg, phi_deg: the set-point after the command). Panel A: the
+# arm's poses in the workspace by eq. (1) (x = L2 cos phi, y = L1 sin theta + L2 sin phi,
+# z = L1 cos theta; link 2 kept level), from the start (light) to the last decision (dark), with
+# the target's pose; panel B: theta and phi against time, the target's angles dashed, a decision
+# that was not the intended one marked.
+
+def _bhattacharyya_metrics(run_dir, experiment):
+    path = os.path.join(run_dir, "metrics.json")
+    if not os.path.isfile(path):
+        raise InputError(f"{run_dir} has no metrics.json (run `bcisim run` on a bhattacharyya scenario first)")
+    with open(path) as f:
+        try:
+            metrics = json.load(f)
+        except json.JSONDecodeError as e:
+            raise InputError(f"{path}: not JSON: {e}") from None
+    if metrics.get("experiment") != experiment:
+        raise InputError(f"{path}: experiment {metrics.get('experiment')!r}, expected {experiment!r}")
+    return metrics
+
+
+def read_bhattacharyya_run(run_dir, subject, run):
+    """(metrics, trial row, [decision records]) of one run; InputError when something is missing."""
+    metrics = _bhattacharyya_metrics(run_dir, "bhattacharyya/online")
+    _metric(metrics, "arm.upper_length_m", "number")
+    _metric(metrics, "arm.fore_length_m", "number")
+    _metric(metrics, "start_deg", "list")
+    _metric(metrics, "segment_duration_s", "number")
+    trials_path = os.path.join(run_dir, "trials.csv")
+    if not os.path.isfile(trials_path):
+        raise InputError(f"{run_dir} has no trials.csv")
+    rows = []
+    with open(trials_path, newline="") as f:
+        reader = csv.DictReader(f)
+        for row in reader:
+            rows.append(row)
+    if not rows:
+        raise InputError(f"{trials_path} has no runs")
+    if subject is None:
+        subject = int(rows[0]["subject"])
+    if run is None:
+        run = min(int(r["run"]) for r in rows if int(r["subject"]) == subject) if any(
+            int(r["subject"]) == subject for r in rows) else 0
+    trial = next((r for r in rows if int(r["subject"]) == subject and int(r["run"]) == run), None)
+    if trial is None:
+        raise InputError(f"{trials_path}: no run {run} of subject {subject}")
+    events_path = os.path.join(run_dir, "events.jsonl")
+    if not os.path.isfile(events_path):
+        raise InputError(f"{run_dir} has no events.jsonl")
+    decisions = []
+    with open(events_path) as f:
+        for number, line in enumerate(f, 1):
+            if not line.strip():
+                continue
+            try:
+                record = json.loads(line)
+            except json.JSONDecodeError as e:
+                raise InputError(f"{events_path}:{number}: not a JSON object: {e}") from None
+            if record.get("kind") == "decision" and record.get("subject") == subject and record.get("run") == run:
+                decisions.append(record)
+    if not decisions:
+        raise InputError(f"{events_path}: no decisions of subject {subject}, run {run}")
+    decisions.sort(key=event_time_s)
+    return metrics, trial, decisions
+
+
+def _arm_points(l1, l2, theta_deg, phi_deg):
+    """Shoulder, elbow (link 1's tip) and gripper of eq. (1), alpha = 90 deg."""
+    import math
+    t, p = math.radians(theta_deg), math.radians(phi_deg)
+    elbow = (0.0, l1 * math.sin(t), l1 * math.cos(t))
+    gripper = (l2 * math.cos(p), elbow[1] + l2 * math.sin(p), elbow[2])
+    return [(0.0, 0.0, 0.0), elbow, gripper]
+
+
+def plot_bhattacharyya_run(args):
+    try:
+        metrics, trial, decisions = read_bhattacharyya_run(args.run_dir, args.subject, args.run)
+    except InputError as e:
+        print(f"plot.py bhattacharyya-run: {e}", file=sys.stderr)
+        return 2
+    out = args.out or os.path.join(args.run_dir, "bhattacharyya_fig5.png")
+    l1, l2 = metrics["arm"]["upper_length_m"], metrics["arm"]["fore_length_m"]
+    subject, run = int(trial["subject"]), int(trial["run"])
+    target = (float(trial["target_theta_deg"]), float(trial["target_phi_deg"]))
+    t0 = event_time_s(decisions[0])
+    # A decision records the set-point after its command, reached one segment later; the start
+    # comes first, at the first decision.
+    start = [float(a) for a in metrics["start_deg"]]
+    segment = float(metrics["segment_duration_s"])
+    times = [0.0] + [event_time_s(d) - t0 + segment for d in decisions]
+    theta = [start[0]] + [float(d["theta_deg"]) for d in decisions]
+    phi = [start[1]] + [float(d["phi_deg"]) for d in decisions]
+    missed = [i + 1 for i, d in enumerate(decisions) if d.get("decoded") != d.get("intended")]
+
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3d projection)
+    fig = plt.figure(figsize=(12.0, 5.2))
+    ax_arm = fig.add_subplot(1, 2, 1, projection="3d")
+    ax_t = fig.add_subplot(1, 2, 2)
+    # Poses: every distinct set-point in order, light to dark.
+    poses = []
+    for th, ph in zip(theta, phi):
+        if not poses or poses[-1] != (th, ph):
+            poses.append((th, ph))
+    cmap = plt.get_cmap("Blues")
+    for k, (th, ph) in enumerate(poses):
+        pts = _arm_points(l1, l2, th, ph)
+        shade = 0.3 + 0.7 * (k + 1) / len(poses)
+        ax_arm.plot([p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts], "-o", color=cmap(shade), lw=1.6, ms=3,
+                    label="arm poses (start light, end dark)" if k == len(poses) - 1 else None)
+    tp = _arm_points(l1, l2, *target)
+    ax_arm.plot([p[0] for p in tp], [p[1] for p in tp], [p[2] for p in tp], "--", color="tab:red", lw=1.6,
+                label=f"target ({target[0]:g}, {target[1]:g}) deg")
+    ax_arm.scatter([tp[2][0]], [tp[2][1]], [tp[2][2]], color="tab:red", s=30)
+    ax_arm.set_xlabel("x (m)")
+    ax_arm.set_ylabel("y (m)")
+    ax_arm.set_zlabel("z (m)")
+    ax_arm.set_title("arm poses towards the target (eq. 1)")
+    ax_arm.legend(loc="upper left", fontsize=8)
+
+    ax_t.step(times, theta, where="post", color="tab:blue", lw=1.5, label="theta set-point")
+    ax_t.step(times, phi, where="post", color="tab:orange", lw=1.5, label="phi set-point")
+    ax_t.axhline(target[0], color="tab:blue", ls="--", lw=1.0, label="target theta")
+    ax_t.axhline(target[1], color="tab:orange", ls="--", lw=1.0, label="target phi")
+    if missed:
+        ax_t.plot([times[i] for i in missed], [theta[i] for i in missed], "x", color="tab:red", ms=5,
+                  label="decision not the intended one")
+    ax_t.set_xlabel("time from the first decision (s)")
+    ax_t.set_ylabel("joint angle (deg)")
+    success = trial["success"] == "1"
+    ax_t.set_title(f"subject {subject}, run {run}: " + (f"hit in {float(trial['time_s']):g} s" if success else "no hit"))
+    ax_t.grid(True, lw=0.4, alpha=0.6)
+    ax_t.legend(loc="best", fontsize=8)
+    if args.title:
+        fig.suptitle(args.title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=args.dpi)
+    plt.close(fig)
+    print(f"bhattacharyya-run: subject {subject}, run {run}, target ({target[0]:g}, {target[1]:g}) deg: {len(decisions)} decisions, "
+          f"{len(missed)} not the intended one, {len(poses)} poses, " + ("hit" if success else "no hit") +
+          f"; decoder {metrics.get('decoder')}")
+    print(f"wrote {out}")
+    return 0
+
+
+def add_bhattacharyya_run_parser(subparsers):
+    p = subparsers.add_parser("bhattacharyya-run",
+                              help="one online run like Fig. 5 of Bhattacharyya et al. (arm poses towards the target)")
+    p.add_argument("run_dir", help="output directory of bcisim run scenarios/bhattacharyya_online*.yaml")
+    p.add_argument("--subject", type=int, help="subject index (default: the first in trials.csv)")
+    p.add_argument("--run", type=int, help="run of that subject (default: its first)")
+    p.add_argument("--out", help="output image (PNG; default RUN_DIR/bhattacharyya_fig5.png)")
+    p.add_argument("--title")
+    p.add_argument("--dpi", type=int, default=120)
+    p.set_defaults(func=plot_bhattacharyya_run)
+
+
+# ---- bhattacharyya-planner: Table 4 of Bhattacharyya et al. as a figure ----------------------
+# Input contract (engine/run/bhattacharyya/planner_experiment.cpp): RUN_DIR/metrics.json with
+# experiment "bhattacharyya/planner", optimizers {NAME: {energy_j_s{mean}, evaluations_per_segment,
+# paper{energy, evaluations} (de_conventional carries DE's)}}, segments; RUN_DIR/trials.csv
+# (optimizer, run, energy_j_s, evaluations, ...). Panel A: each run's energy (dots) and the mean
+# (bar) per optimiser, the paper's figure written beside (its "units of energy" are not ours: the
+# paper gives no arm, so the scale differs); panel B: objective evaluations per segment, ours
+# against the paper's.
+
+def plot_bhattacharyya_planner(args):
+    try:
+        metrics = _bhattacharyya_metrics(args.run_dir, "bhattacharyya/planner")
+        optimizers = _metric(metrics, "optimizers")
+        if not isinstance(optimizers, dict) or not optimizers:
+            raise InputError("metrics.json: 'optimizers' is empty")
+        names = list(optimizers)
+        for name in names:
+            _metric(metrics, f"optimizers.{name}.evaluations_per_segment", "number")
+        trials_path = os.path.join(args.run_dir, "trials.csv")
+        if not os.path.isfile(trials_path):
+            raise InputError(f"{args.run_dir} has no trials.csv")
+        energies = {name: [] for name in names}
+        with open(trials_path, newline="") as f:
+            for row in csv.DictReader(f):
+                if row.get("optimizer") in energies and row.get("energy_j_s"):
+                    energies[row["optimizer"]].append(float(row["energy_j_s"]))
+    except InputError as e:
+        print(f"plot.py bhattacharyya-planner: {e}", file=sys.stderr)
+        return 2
+    out = args.out or os.path.join(args.run_dir, "bhattacharyya_table4.png")
+    fig, (ax_e, ax_n) = plt.subplots(1, 2, figsize=(11.0, 4.6))
+    xs = list(range(len(names)))
+    means = [sum(v) / len(v) if v else float("nan") for v in energies.values()]
+    ax_e.bar(xs, means, color="0.8", width=0.6, label="mean of the runs")
+    for x, name in zip(xs, names):
+        v = energies[name]
+        ax_e.plot([x + 0.18 * ((i % 5) - 2) / 2 for i in range(len(v))], v, "o", color="tab:blue", ms=3,
+                  label="one run" if x == 0 else None)
+        paper = optimizers[name].get("paper", {})
+        if "energy" in paper:
+            ax_e.annotate(f"paper {paper['energy']:.4g}", (x, means[x]), textcoords="offset points", xytext=(0, 6),
+                          ha="center", fontsize=8)
+    finite = [m for m in means if m == m]
+    if finite:
+        spread = max(max(v) for v in energies.values() if v) - min(min(v) for v in energies.values() if v)
+        low = min(min(v) for v in energies.values() if v)
+        ax_e.set_ylim(low - max(spread, 1e-3 * abs(low)) * 1.5, low + max(spread, 1e-3 * abs(low)) * 3.0)
+    ax_e.set_xticks(xs)
+    ax_e.set_xticklabels(names)
+    ax_e.set_ylabel("sum of F_K over the segments (J s)")
+    ax_e.set_title(f"energy found ({metrics.get('segments')} segments)")
+    ax_e.legend(loc="upper right", fontsize=8)
+    ours = [optimizers[n]["evaluations_per_segment"] for n in names]
+    ax_n.bar([x - 0.2 for x in xs], ours, width=0.4, color="tab:blue", label="bcisim")
+    paper_n = [optimizers[n].get("paper", {}).get("evaluations", float("nan")) for n in names]
+    ax_n.bar([x + 0.2 for x in xs], paper_n, width=0.4, color="tab:orange", label="paper (Table 4)")
+    ax_n.set_xticks(xs)
+    ax_n.set_xticklabels(names)
+    ax_n.set_ylabel("objective evaluations per segment")
+    ax_n.set_title("evaluations (Table 4)")
+    ax_n.legend(loc="upper left", fontsize=8)
+    if args.title:
+        fig.suptitle(args.title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=args.dpi)
+    plt.close(fig)
+    print("bhattacharyya-planner: " + "; ".join(
+        f"{n} {m:.4f} J s, {e:.0f} evaluations per segment" for n, m, e in zip(names, means, ours)))
+    print(f"wrote {out}")
+    return 0
+
+
+def add_bhattacharyya_planner_parser(subparsers):
+    p = subparsers.add_parser("bhattacharyya-planner",
+                              help="Table 4 of Bhattacharyya et al. (energy and evaluations per optimiser) from a planner run")
+    p.add_argument("run_dir", help="output directory of bcisim run scenarios/bhattacharyya_planner.yaml")
+    p.add_argument("--out", help="output image (PNG; default RUN_DIR/bhattacharyya_table4.png)")
+    p.add_argument("--title")
+    p.add_argument("--dpi", type=int, default=120)
+    p.set_defaults(func=plot_bhattacharyya_planner)
+
+
+SUBCOMMANDS = [add_root_locus_parser, add_calibration_parser, add_movement_parser, add_ha2021_offline_parser,
+               add_bhattacharyya_run_parser, add_bhattacharyya_planner_parser]
 
 
 def main(argv=None):

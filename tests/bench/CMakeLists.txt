@@ -31,3 +31,4 @@ target_compile_definitions(bench_closed_loop PRIVATE BCISIM_SOURCE_DIR="${PROJEC
 bcisim_bench(bench_ha2021_meal SOURCES bench_ha2021_meal.cpp LIBS bcisim_ha2021)
 target_compile_definitions(bench_ha2021_meal PRIVATE BCISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bcisim_bench(bench_bhattacharyya SOURCES bench_bhattacharyya.cpp LIBS bcisim_bhattacharyya)
+target_compile_definitions(bench_bhattacharyya PRIVATE BCISIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

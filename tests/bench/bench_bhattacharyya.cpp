@@ -1,15 +1,22 @@
 // Paper 3's costs (issue 14): one decision of the six-class decoder (features of a 125-sample
-// window on C3 and C4 plus the two-level one-versus-rest tree) and one planned segment for each
-// optimiser of Table 4 (the objective is eq. (7)'s integral by adaptive Simpson).
+// window on C3 and C4 plus the two-level one-versus-rest tree), one planned segment for each
+// optimiser of Table 4 (the objective is eq. (7)'s integral by adaptive Simpson), and one run of
+// the online loop (scenarios/bhattacharyya_online*.yaml) with its real-time factor "rtf"
+// (simulated seconds per wall-clock second): the oracle twin, and the real decoder with the EEG
+// (calibrated once, outside the timing; its runs cut to online.max_duration 20 s, the rate being
+// per simulated second).
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
+#include "engine/kernel/event_log.hpp"
 #include "engine/kernel/random.hpp"
 #include "engine/run/bhattacharyya/decoder_options.hpp"
+#include "engine/run/bhattacharyya/online_experiment.hpp"
 #include "engine/run/bhattacharyya/planner_options.hpp"
 #include "engine/scenario/bhattacharyya/bhattacharyya_config.hpp"
+#include "engine/scenario/scenario.hpp"
 #include "models/control/bhattacharyya/energy_trajectory_planner.hpp"
 #include "models/decoders/bhattacharyya/mi_tree_decoder.hpp"
 
@@ -75,5 +82,28 @@ BENCHMARK_CAPTURE(BM_Bhattacharyya_PlanSegment, de, std::string("de"))->Unit(ben
 BENCHMARK_CAPTURE(BM_Bhattacharyya_PlanSegment, de_conventional, std::string("de_conventional"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Bhattacharyya_PlanSegment, pso, std::string("pso"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Bhattacharyya_PlanSegment, iwo, std::string("iwo"))->Unit(benchmark::kMillisecond);
+
+// One online run (subject 0), a new run index each iteration (a new target and new draws).
+void BM_Bhattacharyya_OnlineRun(benchmark::State& state, const std::string& file) {
+  static const scenario::Scenario oracle_sc = scenario::load_scenario(std::string(BCISIM_SOURCE_DIR) + "/scenarios/bhattacharyya_online_oracle.yaml");
+  static const scenario::Scenario real_sc =
+      scenario::load_scenario(std::string(BCISIM_SOURCE_DIR) + "/scenarios/bhattacharyya_online.yaml", {"online.max_duration=20"});
+  const scenario::Scenario& sc = file == "oracle" ? oracle_sc : real_sc;
+  const auto decoder = run::bhattacharyya::calibrate_online_decoder(sc, 0);
+  double sim_s = 0.0, decisions = 0.0;
+  int run = 0;
+  for (auto _ : state) {
+    kernel::EventLog log;
+    const auto r = run::bhattacharyya::simulate_online_run(sc, 0, run++, decoder ? &*decoder : nullptr, log);
+    sim_s += r.simulated_s;
+    decisions += r.decisions;
+    benchmark::DoNotOptimize(r.energy_j_s);
+  }
+  state.counters["rtf"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  state.counters["sim_s_per_run"] = sim_s / static_cast<double>(state.iterations());
+  state.counters["s_per_decision"] = benchmark::Counter(decisions, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_Bhattacharyya_OnlineRun, oracle, std::string("oracle"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Bhattacharyya_OnlineRun, real_decoder, std::string("real"))->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,11 +13,13 @@
 #include "eeg_synth/montage.hpp"
 #include "engine/kernel/random.hpp"
 #include "engine/kernel/simulator.hpp"
+#include "engine/run/bhattacharyya/arm_motion.hpp"
 #include "engine/run/bhattacharyya/decoder_options.hpp"
 #include "engine/run/bhattacharyya/planner_options.hpp"
 #include "engine/run/bhattacharyya/training_features.hpp"
 #include "engine/run/scenario_mapping.hpp"
 #include "engine/run/text_format.hpp"
+#include "models/arm/bhattacharyya_2dof.hpp"
 #include "models/control/bhattacharyya/motor_imagery_commands.hpp"
 #include "models/decoders/preprocessor.hpp"
 #include "models/subject/bhattacharyya/reaching_person.hpp"
@@ -68,20 +71,10 @@ eeg::MotorImagery imagined(const person::Imagery& i) {
   return kByLabel[label_of(i)];
 }
 
-struct RunResult {
-  int target = 0;  // index into the targets
-  bool success = false;
-  double time_s = 0.0;
-  double deviation_pct = 0.0;
-  int decisions = 0;
-  int intended_correct = 0;
-  double energy_j_s = 0.0;
-  ctl::SetPoint final_setpoint;
-  std::string failure;
-};
+}  // namespace
 
-// One run of subject `index` on the event kernel; `decoder` null = the oracle twin.
-RunResult simulate_run(const scenario::Scenario& sc, std::uint64_t index, int run, const dec::MiTreeDecoder* decoder, kernel::EventLog& log) {
+OnlineRunResult simulate_online_run(const scenario::Scenario& sc, std::uint64_t index, int run, const dec::MiTreeDecoder* decoder,
+                                    kernel::EventLog& log) {
   const auto& b = sc.bhattacharyya;
   const auto& o = b.online;
   const double fs_hz = static_cast<double>(sc.eeg.sampling_rate);
@@ -89,7 +82,7 @@ RunResult simulate_run(const scenario::Scenario& sc, std::uint64_t index, int ru
   kernel::RandomStream target_rng(kernel::StreamKey{.seed = sc.seed, .subject = index, .trial = run_key, .path = "online/target"});
   kernel::RandomStream oracle_rng(kernel::StreamKey{.seed = sc.seed, .subject = index, .trial = run_key, .path = "online/oracle"});
   kernel::RandomStream planner_rng(kernel::StreamKey{.seed = sc.seed, .subject = index, .trial = run_key, .path = "online/planner"});
-  RunResult r;
+  OnlineRunResult r;
   r.target = static_cast<int>(target_rng.uniform_index(o.target_theta.size()));
   const ctl::SetPoint target{o.target_theta[static_cast<std::size_t>(r.target)], o.target_phi[static_cast<std::size_t>(r.target)]};
   const ctl::SetPoint start{o.start[0], o.start[1]};
@@ -118,6 +111,53 @@ RunResult simulate_run(const scenario::Scenario& sc, std::uint64_t index, int ru
   }
 
   kernel::Simulator sim;
+  // The ODE arm (online.ode_arm): one 1 ms tick per physics event, following the segment the last
+  // decision planned (held at its end, or at the start pose before the first decision).
+  std::unique_ptr<TwoLinkArmMotion> arm;
+  std::optional<ctl::PlannedSegment> followed;
+  Time followed_from{};
+  double arm_start_electrical_j = 0.0;
+  if (o.ode_arm) {
+    arm::bhattacharyya_2dof::Options ao;
+    ao.start_theta_rad = start.theta_deg * ctl::kPi / 180.0;
+    ao.start_phi_rad = start.phi_deg * ctl::kPi / 180.0;
+    std::string error;
+    try {
+      arm = TwoLinkArmMotion::create(arm::bhattacharyya_2dof::arm_options(ao), control::ServoDesign{}, &error);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (!arm) {
+      r.arm_failure = error;
+    } else {
+      r.arm_driven = true;
+      arm_start_electrical_j = arm->arm().energy().electrical_input_j;
+      const Time tick = Time::from_seconds_rounded(1e-3);
+      const ctl::ArmPose hold = ctl::ArmPose::from_deg(start.theta_deg, start.phi_deg);
+      sim.schedule_every(tick, tick, kernel::Phase::physics, [&, hold] {
+        if (!r.arm_failure.empty()) return;
+        const ReferenceFn reference = [&](double t_s, control::JointReference& out) {
+          out.position_rad.assign({hold.theta_rad, hold.phi_rad});
+          out.velocity_rad_s.assign({0.0, 0.0});
+          out.acceleration_rad_s2.assign({0.0, 0.0});
+          if (!followed) return;
+          const double local = std::clamp(t_s - followed_from.seconds(), 0.0, followed->boundary.duration_s);
+          const ctl::ArmMotion m = ctl::motion_at(followed->segment, local);
+          out.position_rad = {m.theta.angle_rad, m.phi.angle_rad};
+          const bool inside = t_s - followed_from.seconds() < followed->boundary.duration_s;
+          out.velocity_rad_s = {m.theta.velocity_rad_s, m.phi.velocity_rad_s};
+          out.acceleration_rad_s2 = {inside ? m.theta.acceleration_rad_s2 : 0.0, inside ? m.phi.acceleration_rad_s2 : 0.0};
+        };
+        const TrackReport step = arm->follow(reference, 1);
+        if (!step.ok()) {
+          r.arm_failure = step.failure;
+          return;
+        }
+        r.arm_max_error_deg = std::max({r.arm_max_error_deg, step.max_abs_error_rad[0] * 180.0 / ctl::kPi, step.max_abs_error_rad[1] * 180.0 / ctl::kPi});
+        r.arm_saturated_ticks += step.saturated_ticks;
+      });
+    }
+  }
   ctl::SetPoint setpoint = start;
   double theta_velocity = 0.0, phi_velocity = 0.0;  // rad/s at the current via-point
   person::Imagery intention = person::intended_imagery(seeing, {start.theta_deg, start.phi_deg}, {target.theta_deg, target.phi_deg});
@@ -168,6 +208,10 @@ RunResult simulate_run(const scenario::Scenario& sc, std::uint64_t index, int ru
     const ctl::SegmentBoundary boundary{ctl::ArmPose::from_deg(setpoint.theta_deg, setpoint.phi_deg), theta_velocity, phi_velocity,
                                         ctl::ArmPose::from_deg(next.theta_deg, next.phi_deg), b.planner.segment_duration};
     const ctl::PlannedSegment segment = ctl::plan_segment(geometry, boundary, planner, optimizer);
+    if (arm) {
+      followed = segment;
+      followed_from = now;
+    }
     r.energy_j_s += segment.energy_integral_J_s;
     theta_velocity = segment.segment.theta.end_velocity_rad_s();
     phi_velocity = segment.segment.phi.end_velocity_rad_s();
@@ -180,10 +224,15 @@ RunResult simulate_run(const scenario::Scenario& sc, std::uint64_t index, int ru
       r.success = true;
       r.time_s = (segment_end - lead_in).seconds();
       finished = true;
-      sim.stop();
+      // The ODE arm still has the last segment to move (its energy counts); the plan is done.
+      if (arm) {
+        sim.schedule(segment_end, kernel::Phase::record, [&] { sim.stop(); });
+      } else {
+        sim.stop();
+      }
       return;
     }
-    if (now + period >= end) {
+    if (now + period >= end || !r.arm_failure.empty()) {
       finished = true;
       sim.stop();
       return;
@@ -193,17 +242,46 @@ RunResult simulate_run(const scenario::Scenario& sc, std::uint64_t index, int ru
     imagine(now + Time::from_seconds_rounded(o.reaction));
   });
   sim.run_until(end + period);
+  r.simulated_s = sim.now().seconds();
   r.final_setpoint = setpoint;
+  if (arm) r.arm_electrical_j = arm->arm().energy().electrical_input_j - arm_start_electrical_j;
+  if (!r.arm_failure.empty()) r.success = false;
   if (!r.success) {
     const double left = std::hypot(target.theta_deg - setpoint.theta_deg, target.phi_deg - setpoint.phi_deg);
     const double initial = std::hypot(target.theta_deg - start.theta_deg, target.phi_deg - start.phi_deg);
     r.deviation_pct = initial > 0 ? 100.0 * left / initial : 0.0;
     r.time_s = o.max_duration;
   }
+  if (r.arm_driven) {
+    log.record(sim.now(), "arm", "run_end",
+               {subject_field, run_field, {"electrical_j", r.arm_electrical_j}, {"max_error_deg", r.arm_max_error_deg},
+                {"saturated_ticks", r.arm_saturated_ticks}, {"status", r.arm_failure.empty() ? std::string("ok") : "failed: " + r.arm_failure}});
+  }
   log.record(sim.now(), "bci", "run_end",
              {subject_field, run_field, {"target", r.target}, {"success", r.success}, {"time_s", r.time_s}, {"decisions", r.decisions},
               {"energy_j_s", r.energy_j_s}});
   return r;
+}
+
+std::optional<dec::MiTreeDecoder> calibrate_online_decoder(const scenario::Scenario& sc, std::uint64_t index, double* windows) {
+  const auto& b = sc.bhattacharyya;
+  if (b.online.decoder == "oracle") return std::nullopt;
+  const TrainingFeatures f = training_features(sc, index, Filtering::kCausal);
+  std::optional<dec::MiTreeDecoder> decoder;
+  decoder.emplace(to_tree_options(b.decoder, b.decoder.classifier), node_factory(b.decoder, b.decoder.classifier));
+  decoder->fit_features(f.x, f.label);
+  if (windows != nullptr) *windows = static_cast<double>(f.label.size());
+  return decoder;
+}
+
+namespace {
+
+// A reason inside a CSV field: commas and line breaks become spaces.
+std::string csv_free(std::string s) {
+  for (char& c : s) {
+    if (c == ',' || c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
 }
 
 double mean_of(const std::vector<double>& v) {
@@ -219,29 +297,34 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   const auto& o = b.online;
   const bool oracle = o.decoder == "oracle";
   ExperimentOutput out;
-  out.trials_csv = "subject,run,target_theta_deg,target_phi_deg,success,time_s,deviation_pct,decisions,intended_correct,energy_j_s,final_theta_deg,final_phi_deg\n";
-  std::vector<double> successes, deviations, energies, online_accuracy;
+  // With online.ode_arm, three more columns: the ODE arm's electrical energy, largest tracking
+  // error and status ("ok" or "failed: <reason>").
+  out.trials_csv = "subject,run,target_theta_deg,target_phi_deg,success,time_s,deviation_pct,decisions,intended_correct,energy_j_s,final_theta_deg,final_phi_deg";
+  out.trials_csv += o.ode_arm ? ",arm_electrical_j,arm_max_error_deg,arm_status\n" : "\n";
+  std::vector<double> successes, deviations, energies, online_accuracy, arm_electrical, arm_error;
+  std::int64_t failed_runs = 0;
   std::vector<std::vector<double>> times(o.target_theta.size());
   std::vector<int> runs_per_target(o.target_theta.size(), 0);
   ordered_json subjects = ordered_json::array();
   const std::int64_t total = sc.subjects.count * o.runs_per_subject;
   for (std::int64_t i = 0; i < sc.subjects.count; ++i) {
     const auto index = static_cast<std::uint64_t>(sc.subjects.first + i);
-    std::optional<dec::MiTreeDecoder> decoder;
     double calibration_windows = 0;
-    if (!oracle) {
-      const TrainingFeatures f = training_features(sc, index, Filtering::kCausal);
-      decoder.emplace(to_tree_options(b.decoder, b.decoder.classifier), node_factory(b.decoder, b.decoder.classifier));
-      decoder->fit_features(f.x, f.label);
-      calibration_windows = static_cast<double>(f.label.size());
-    }
+    const std::optional<dec::MiTreeDecoder> decoder = calibrate_online_decoder(sc, index, &calibration_windows);
     int subject_hits = 0;
     for (std::int64_t run = 0; run < o.runs_per_subject; ++run) {
       report(progress, "runs", i * o.runs_per_subject + run, total);
-      const RunResult r = simulate_run(sc, index, static_cast<int>(run), decoder ? &*decoder : nullptr, out.events);
+      const OnlineRunResult r = simulate_online_run(sc, index, static_cast<int>(run), decoder ? &*decoder : nullptr, out.events);
       successes.push_back(r.success ? 100.0 : 0.0);
       subject_hits += r.success;
-      if (!r.success) deviations.push_back(r.deviation_pct);
+      const bool failed = !r.arm_failure.empty();
+      failed_runs += failed;
+      // A failed run (the ODE arm or its controller) is not a hit, and has no deviation.
+      if (!r.success && !failed) deviations.push_back(r.deviation_pct);
+      if (r.arm_driven && !failed) {
+        arm_electrical.push_back(r.arm_electrical_j);
+        arm_error.push_back(r.arm_max_error_deg);
+      }
       energies.push_back(r.energy_j_s);
       online_accuracy.push_back(r.decisions > 0 ? 100.0 * r.intended_correct / r.decisions : 0.0);
       ++runs_per_target[static_cast<std::size_t>(r.target)];
@@ -250,7 +333,13 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
                         "," + format_double("%g", o.target_phi[static_cast<std::size_t>(r.target)]) + "," + (r.success ? "1" : "0") + "," +
                         format_double("%.3f", r.time_s) + "," + (r.success ? std::string() : format_double("%.3f", r.deviation_pct)) + "," +
                         std::to_string(r.decisions) + "," + std::to_string(r.intended_correct) + "," + format_double("%.6f", r.energy_j_s) + "," +
-                        format_double("%g", r.final_setpoint.theta_deg) + "," + format_double("%g", r.final_setpoint.phi_deg) + "\n";
+                        format_double("%g", r.final_setpoint.theta_deg) + "," + format_double("%g", r.final_setpoint.phi_deg);
+      if (o.ode_arm) {
+        out.trials_csv += "," + (failed ? std::string() : format_double("%.6f", r.arm_electrical_j)) + "," +
+                          (failed ? std::string() : format_double("%.4f", r.arm_max_error_deg)) + "," +
+                          (failed ? "failed: " + csv_free(r.arm_failure) : std::string("ok"));
+      }
+      out.trials_csv += "\n";
     }
     ordered_json s{{"subject", index}, {"hits", subject_hits}};
     if (!oracle) s["calibration_windows"] = calibration_windows;
@@ -266,6 +355,13 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   out.metrics["successful_hits_pct"] = mean_of(successes);
   out.metrics["deviation_unsuccessful_pct"] = deviations.empty() ? ordered_json() : ordered_json(mean_of(deviations));
   out.metrics["unsuccessful_runs"] = deviations.size();
+  if (o.ode_arm) {
+    double worst = 0.0;
+    for (double e : arm_error) worst = std::max(worst, e);
+    out.metrics["ode_arm"] = ordered_json{{"failed_runs", failed_runs},
+                                          {"electrical_per_run_j", arm_electrical.empty() ? ordered_json() : ordered_json(mean_of(arm_electrical))},
+                                          {"max_tracking_error_deg", worst}};
+  }
   ordered_json targets = ordered_json::array();
   for (std::size_t t = 0; t < o.target_theta.size(); ++t) {
     ordered_json row{{"theta_deg", o.target_theta[t]}, {"phi_deg", o.target_phi[t]}, {"runs", runs_per_target[t]}, {"hits", times[t].size()}};
@@ -277,6 +373,10 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   out.metrics["energy_per_run_j_s"] = mean_of(energies);
   out.metrics["online_accuracy_pct"] = mean_of(online_accuracy);
   out.metrics["per_subject"] = subjects;
+  // The arm's link lengths, for drawing its poses (scripts/plot.py bhattacharyya-run).
+  out.metrics["arm"] = ordered_json{{"upper_length_m", b.planner.arm.upper_length}, {"fore_length_m", b.planner.arm.fore_length}};
+  out.metrics["start_deg"] = o.start;
+  out.metrics["segment_duration_s"] = b.planner.segment_duration;
   out.metrics["paper"] = ordered_json{{"successful_hits_pct", kPaperSuccessPct}, {"deviation_unsuccessful_pct", kPaperDeviationPct}};
 
   std::string& t = out.summary;
@@ -293,6 +393,11 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   }
   t += "\n  energy per run " + format_double("%.1f", mean_of(energies)) + " J s; decoder online accuracy against the intention " +
        format_double("%.1f", mean_of(online_accuracy)) + " %\n";
+  if (o.ode_arm) {
+    t += "  ODE arm: motors drew " + (arm_electrical.empty() ? std::string("n/a") : format_double("%.1f", mean_of(arm_electrical)) + " J") +
+         " per run, largest tracking error " + format_double("%.2f", out.metrics["ode_arm"]["max_tracking_error_deg"].get<double>()) + " deg, " +
+         std::to_string(failed_runs) + " failed runs\n";
+  }
   return out;
 }
 

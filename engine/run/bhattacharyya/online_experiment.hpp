@@ -20,14 +20,49 @@
 // none); the time to reach each of the targets (successful runs, from the first decision to the
 // end of the last segment); the energy of a run (the sum of its segments' F_K, J s); beside them
 // the decoder's online accuracy against the person's intention.
-// The arm is the planned trajectory itself (the paper's simulated arm): the ODE arm cannot follow
-// the energy-optimal plans (bhattacharyya/planner reports why).
+// The arm is the planned trajectory itself (the paper's simulated arm), or with online.ode_arm
+// also the ODE arm with its CVODE motors following every planned segment on 1 ms physics events
+// (the plans keep planner.limits, so the motors can follow them); a failed arm ends the run as
+// failed with its reason, counted as no hit and left out of the deviation.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "engine/kernel/event_log.hpp"
 #include "engine/run/experiment_output.hpp"
 #include "engine/run/progress.hpp"
 #include "engine/scenario/scenario_config.hpp"
+#include "models/control/bhattacharyya/motor_imagery_commands.hpp"
+#include "models/decoders/bhattacharyya/mi_tree_decoder.hpp"
 
 namespace bcisim::run::bhattacharyya {
 
 ExperimentOutput run_online(const scenario::Scenario& scenario, const Progress& progress = {});
+
+// The pieces of run_online, for benchmarks and tests.
+// The subject's decoder calibrated on its simulated training sessions (causal filters); empty
+// when online.decoder is the oracle twin. *windows (if set) receives the calibration windows.
+std::optional<decoders::bhattacharyya::MiTreeDecoder> calibrate_online_decoder(const scenario::Scenario& scenario, std::uint64_t subject,
+                                                                               double* windows = nullptr);
+struct OnlineRunResult {
+  int target = 0;  // index into online.target_theta / target_phi
+  bool success = false;
+  double time_s = 0.0;
+  double deviation_pct = 0.0;
+  int decisions = 0;
+  int intended_correct = 0;
+  double energy_j_s = 0.0;
+  double simulated_s = 0.0;  // the kernel's clock at the end of the run
+  control::bhattacharyya::SetPoint final_setpoint;
+  // With online.ode_arm: the ODE arm along the planned segments.
+  bool arm_driven = false;
+  std::string arm_failure;          // empty unless the arm or its controller failed (the run fails)
+  double arm_electrical_j = 0.0;    // drawn by both motors over the run
+  double arm_max_error_deg = 0.0;   // largest |q - q_ref| of either joint
+  std::int64_t arm_saturated_ticks = 0;
+};
+// One run of `subject` on the event kernel; `decoder` null = the oracle twin. Appends to `log`.
+OnlineRunResult simulate_online_run(const scenario::Scenario& scenario, std::uint64_t subject, int run,
+                                    const decoders::bhattacharyya::MiTreeDecoder* decoder, kernel::EventLog& log);
 
 }  // namespace bcisim::run::bhattacharyya

@@ -251,7 +251,7 @@ template <class V>
 void visit_fields(V& v, JointLimitsConfig& c) {
   v.boolean("enforce", c.enforce,
             {.doc = "Keep every planned segment inside the arm's joint and speed limits, by an exact penalty on eq. (7) (our addition: the "
-                    "paper's criterion is unconstrained, and its free optimum swings the arm at about 300 deg/s, which the ODE arm's motors "
+                    "paper's criterion is unconstrained, and its free optimum swings the arm at several hundred deg/s (about 390 along Fig. 5's path), which the ODE arm's motors "
                     "cannot follow; false = the paper's criterion as printed)"});
   v.number("lower", c.lower, {.unit = "deg", .min = -180, .max = 180, .doc = "Lowest angle of either joint (robots/bhattacharyya_2dof.urdf: 0)"});
   v.number("upper", c.upper, {.unit = "deg", .min = -180, .max = 360, .doc = "Highest angle of either joint (the URDF: 120)"});
@@ -340,6 +340,7 @@ struct OnlineConfig {
   std::string decoder = "tree";
   double oracle_accuracy = 0.7688;
   std::string optimizer = "de";
+  bool ode_arm = false;
   bool operator==(const OnlineConfig&) const = default;
 };
 
@@ -377,6 +378,10 @@ void visit_fields(V& v, OnlineConfig& c) {
   v.number("oracle_accuracy", c.oracle_accuracy, {.min = 0, .max = 1, .doc = "The oracle twin's accuracy (default: Table 2's NB, 76.88 %)"});
   v.string("optimizer", c.optimizer,
            {.choices = kOptimizerChoices, .doc = "The planner's optimiser for each command's segment (the paper's: de, with planner.de's settings)"});
+  v.boolean("ode_arm", c.ode_arm,
+            {.doc = "Also drive the ODE arm (robots/bhattacharyya_2dof.urdf, CVODE motors, 1 ms ticks) along every planned segment: "
+                    "per run the motors' electrical energy, the largest tracking error, a failed arm ends the run as failed (false: the "
+                    "arm is the plan itself, the paper's simulated arm)"});
 }
 
 struct Sections {

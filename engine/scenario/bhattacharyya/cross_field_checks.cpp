@@ -131,19 +131,30 @@ void check_cross_fields(const Tree& tree, const Scenario& s) {
   }
   // The ODE arm is built from robots/bhattacharyya_2dof.urdf: the energy comparison is only
   // meaningful when the planner's model is that arm.
-  if (p.ode_arm && s.experiment == Experiment::kBhattacharyyaPlanner) {
+  const bool planner_arm = p.ode_arm && s.experiment == Experiment::kBhattacharyyaPlanner;
+  const bool online_arm = o.ode_arm && s.experiment == Experiment::kBhattacharyyaOnline;
+  if (planner_arm || online_arm) {
+    const std::string off = planner_arm ? "planner.ode_arm: false" : "online.ode_arm: false";
     const ArmModelConfig urdf{};
     auto same = [&](const char* key, double value, double urdf_value) {
       if (value != urdf_value) {
-        fail(tree, std::string("planner.arm.") + key,
-             format_number(urdf_value) + " (the ODE arm's, robots/bhattacharyya_2dof.urdf), or planner.ode_arm: false", format_number(value));
+        fail(tree, std::string("planner.arm.") + key, format_number(urdf_value) + " (the ODE arm's, robots/bhattacharyya_2dof.urdf), or " + off,
+             format_number(value));
       }
     };
     same("upper_length", p.arm.upper_length, urdf.upper_length);
     same("upper_mass", p.arm.upper_mass, urdf.upper_mass);
     same("fore_length", p.arm.fore_length, urdf.fore_length);
     same("fore_mass", p.arm.fore_mass, urdf.fore_mass);
-    if (p.arm.z_axis != ZAxis::kUp) fail(tree, "planner.arm.z_axis", "up (the ODE arm's +z), or planner.ode_arm: false", "down");
+    if (p.arm.z_axis != ZAxis::kUp) fail(tree, "planner.arm.z_axis", "up (the ODE arm's +z), or " + off, "down");
+  }
+  // The ODE arm starts strictly inside its joints' limits (models/arm/bhattacharyya_2dof.hpp).
+  if (online_arm) {
+    for (double a : o.start) {
+      if (!(a > 0.0 && a < 120.0)) {
+        fail(tree, "online.start", "angles strictly inside (0, 120) deg, the ODE arm's joint limits, or online.ode_arm: false", format_number(a));
+      }
+    }
   }
 }
 

@@ -266,6 +266,36 @@ TEST(BhattacharyyaOnline, TheRealDecoderRunsTheLoopThroughTheSimulatedBrain) {
   EXPECT_LE(n, 10u);
 }
 
+// online.ode_arm: the ODE arm with its CVODE motors follows every planned segment (the plans keep
+// planner.limits): tracking within 2 deg (measured: about 0.55 deg), the motors' energy per run.
+TEST(BhattacharyyaOnline, TheOdeArmFollowsEverySegmentAndItsMotorsEnergyIsBooked) {
+  const fs::path out = scratch("online_ode") / "run";
+  const CliResult r =
+      cli("run " + kOnlineOracle + " --set subjects.count=1 --set online.runs_per_subject=2 --set online.ode_arm=true --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(read(out / "metrics.json"));
+  ASSERT_TRUE(m["ode_arm"].is_object()) << m.dump();
+  EXPECT_EQ(m["ode_arm"]["failed_runs"], 0);
+  EXPECT_GT(m["ode_arm"]["electrical_per_run_j"].get<double>(), 0.0);
+  EXPECT_GT(m["ode_arm"]["max_tracking_error_deg"].get<double>(), 0.0);
+  EXPECT_LT(m["ode_arm"]["max_tracking_error_deg"].get<double>(), 2.0);
+  const std::string trials = read(out / "trials.csv");
+  EXPECT_EQ(trials.rfind("subject,run,", 0), 0u);
+  EXPECT_NE(trials.find(",arm_electrical_j,arm_max_error_deg,arm_status\n"), std::string::npos) << trials;
+  EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 3) << trials;
+  std::size_t ok = 0;
+  for (std::size_t at = trials.find(",ok\n"); at != std::string::npos; at = trials.find(",ok\n", at + 1)) ++ok;
+  EXPECT_EQ(ok, 2u) << trials;
+  // The same figures of the plan as without the arm: the arm only follows.
+  const fs::path plain = scratch("online_plain") / "run";
+  ASSERT_EQ(cli("run " + kOnlineOracle + " --set subjects.count=1 --set online.runs_per_subject=2 --out " + plain.string()).exit_code, 0);
+  const nlohmann::json p = nlohmann::json::parse(read(plain / "metrics.json"));
+  EXPECT_EQ(m["successful_hits_pct"], p["successful_hits_pct"]);
+  EXPECT_EQ(m["energy_per_run_j_s"], p["energy_per_run_j_s"]);
+  EXPECT_FALSE(p.contains("ode_arm"));
+  EXPECT_NE(r.out.find("ODE arm: motors drew"), std::string::npos) << r.out;
+}
+
 TEST(BhattacharyyaOnline, SameSeedSameBytes) {
   const fs::path a = scratch("online_a") / "run";
   const fs::path b = scratch("online_b") / "run";
@@ -284,6 +314,9 @@ TEST(BhattacharyyaOnline, BadInputIsRefusedAndNothingIsWritten) {
       {"online.start=[20]", "online.start: expected a list of numbers in [0, 120] (deg) with exactly 2 elements"},
       {"online.oracle_accuracy=1.5", "online.oracle_accuracy: expected a number in [0, 1], got 1.5"},
       {"planner.limits.upper=50", "online.target_theta: expected angles inside planner.limits [0, 50] deg, or planner.limits.enforce: false, got 60"},
+      {"online.ode_arm=true --set online.start=[0,25]",
+       "online.start: expected angles strictly inside (0, 120) deg, the ODE arm's joint limits, or online.ode_arm: false, got 0"},
+      {"online.ode_arm=true --set planner.arm.fore_mass=2", "planner.arm.fore_mass: expected 1.5 (the ODE arm's, robots/bhattacharyya_2dof.urdf), or online.ode_arm: false"},
   };
   for (const BadPlanner& c : cases) {
     const fs::path out = scratch("bad_online") / "run";
