@@ -245,6 +245,11 @@ ExperimentOutput run_planner(const scenario::Scenario& sc, const Progress& progr
     out.summary += "ODE arm along " + followed->first + "'s run 0 (" + format_double("%.1f", followed->second.duration_s()) + " s): ";
     out.metrics["ode_arm"] = follow_on_ode_arm(sc, followed->second, out.summary);
     out.metrics["ode_arm"]["plan"] = followed->first;
+    // The baseline the paper cannot show: rest-to-rest cubics through the same via-points, on the
+    // same arm, and what the motors draw for each.
+    const ctl::PlannedTrajectory base = ctl::rest_to_rest_trajectory(geometry, via, options);
+    out.summary += "ODE arm along rest-to-rest cubics through the same via-points (F " + format_double("%.3f", base.total_energy_integral_J_s) + " J s): ";
+    out.metrics["ode_arm_rest_to_rest"] = follow_on_ode_arm(sc, base, out.summary);
   } else if (p.ode_arm) {
     out.summary += "ODE arm: no optimiser's run 0 keeps the joint limits; nothing followed\n";
     out.metrics["ode_arm"] = ordered_json{{"status", "skipped"}, {"reason", "no run 0 within the joint limits"}};

@@ -211,4 +211,40 @@ PlannedTrajectory plan_energy_trajectory(const TwoLinkArmGeometry& arm,
   return plan;
 }
 
+PlannedTrajectory rest_to_rest_trajectory(const TwoLinkArmGeometry& arm,
+                                          const std::vector<ArmPose>& via_points,
+                                          const PlannerOptions& options) {
+  if (via_points.size() < 2) {
+    throw std::invalid_argument(
+        "energy trajectory: need at least 2 via-points (a start and a target), got " +
+        std::to_string(via_points.size()));
+  }
+  for (std::size_t k = 0; k < via_points.size(); ++k) {
+    if (!finite_pose(via_points[k])) {
+      throw std::invalid_argument("energy trajectory: via-point " + std::to_string(k) + " is not finite");
+    }
+  }
+  arm.validate();
+  PlannedTrajectory plan;
+  const double t = options.segment_duration_s;
+  for (std::size_t k = 0; k + 1 < via_points.size(); ++k) {
+    PlannedSegment out;
+    out.boundary = {via_points[k], 0.0, 0.0, via_points[k + 1], t};
+    const SegmentEnergyObjective objective(arm, options.energy_model, out.boundary, options.quadrature);
+    out.a3_rad_s3 = -2.0 * (via_points[k + 1].theta_rad - via_points[k].theta_rad) / (t * t * t);
+    out.b3_rad_s3 = -2.0 * (via_points[k + 1].phi_rad - via_points[k].phi_rad) / (t * t * t);
+    out.segment = out.boundary.segment(out.a3_rad_s3, out.b3_rad_s3);
+    const numerics::QuadratureResult q = objective.integrate(out.a3_rad_s3, out.b3_rad_s3);
+    out.energy_integral_J_s = q.value;
+    out.quadrature_tolerance_met = q.tolerance_met;
+    out.limit_excess = limit_excess(out.segment, options.limits);
+    out.integrand_evaluations = objective.integrand_evaluations();
+    plan.total_energy_integral_J_s += out.energy_integral_J_s;
+    plan.total_integrand_evaluations += out.integrand_evaluations;
+    plan.segments_beyond_limits += out.limit_excess.within() ? 0 : 1;
+    plan.segments.push_back(out);
+  }
+  return plan;
+}
+
 }  // namespace bcisim::control::bhattacharyya

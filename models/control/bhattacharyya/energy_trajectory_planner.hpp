@@ -195,4 +195,13 @@ PlannedTrajectory plan_energy_trajectory(const TwoLinkArmGeometry& arm,
                                          const PlannerOptions& options,
                                          const SegmentOptimizer& optimizer);
 
+// The baseline the planner is measured against (not in the paper): through the same via-points
+// the classic rest-to-rest cubic on every segment, a3 = -2 dtheta / T^3 and b3 = -2 dphi / T^3 from
+// rest (eq. (4) then gives a2 = 3 d / T^2 and zero end velocity), so the arm stops at every
+// via-point. Each segment's F_K is eq. (7) at those coefficients; nothing is optimised (0
+// objective evaluations). Throws std::invalid_argument as plan_energy_trajectory does.
+PlannedTrajectory rest_to_rest_trajectory(const TwoLinkArmGeometry& arm,
+                                          const std::vector<ArmPose>& via_points,
+                                          const PlannerOptions& options);
+
 }  // namespace bcisim::control::bhattacharyya

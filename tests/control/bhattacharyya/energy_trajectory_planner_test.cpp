@@ -220,6 +220,30 @@ TEST(EnergyTrajectoryPlanner, EnforcedLimitsKeepEverySegmentInsideThem) {
   EXPECT_THROW(SegmentEnergyObjective(arm, EnergyModel::kDerived, b, planner_quadrature_defaults(), bad), std::invalid_argument);
 }
 
+// The baseline: rest-to-rest cubics stop at every via-point, and each segment's F_K is eq. (7) at
+// its coefficients; a planned segment from rest beats it (the planner minimises the same F_K).
+TEST(EnergyTrajectoryPlanner, RestToRestBaselineStopsAtEveryViaPoint) {
+  const TwoLinkArmGeometry arm;
+  const std::vector<ArmPose> via{ArmPose::from_deg(20, 25), ArmPose::from_deg(20, 35), ArmPose::from_deg(30, 35)};
+  const PlannerOptions o;
+  const PlannedTrajectory base = rest_to_rest_trajectory(arm, via, o);
+  ASSERT_EQ(base.segments.size(), 2u);
+  EXPECT_EQ(base.total_objective_evaluations, 0);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const PlannedSegment& s = base.segments[k];
+    EXPECT_NEAR(s.segment.theta.end_velocity_rad_s(), 0.0, 1e-12);
+    EXPECT_NEAR(s.segment.phi.end_velocity_rad_s(), 0.0, 1e-12);
+    EXPECT_NEAR(s.segment.theta.at(o.segment_duration_s).angle_rad, via[k + 1].theta_rad, 1e-12);
+    // Peak speed 1.5 x the mean: 30 deg/s for 10 deg in 0.5 s, inside the arm's 45 deg/s.
+    EXPECT_TRUE(s.limit_excess.within());
+    const SegmentEnergyObjective f(arm, o.energy_model, s.boundary);
+    EXPECT_EQ(s.energy_integral_J_s, f.energy_integral_J_s(s.a3_rad_s3, s.b3_rad_s3));
+  }
+  const PlannedSegment planned = plan_segment(arm, base.segments[0].boundary, o, grid_golden_newton_2d);
+  EXPECT_LT(planned.energy_integral_J_s, base.segments[0].energy_integral_J_s);
+  EXPECT_THROW(rest_to_rest_trajectory(arm, {via[0]}, o), std::invalid_argument);
+}
+
 TEST(EnergyTrajectoryPlanner, PrintedEnergyIsIndefiniteAndItsChainRunsAway) {
   // Eq. (6) as printed has no phidot^2 term: its kinetic part A thetadot^2 + C cos(theta)
   // cos(phi) thetadot phidot is an indefinite quadratic form, negative for phidot of the

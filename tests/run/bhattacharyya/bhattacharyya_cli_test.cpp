@@ -157,6 +157,12 @@ TEST(BhattacharyyaPlanner, Table4BesideThePapersAndTheOdeArm) {
   EXPECT_NEAR(m["ode_arm"]["model_integral_j_s"].get<double>(), m["ode_arm"]["planner_objective_j_s"].get<double>(),
               1e-3 * m["ode_arm"]["planner_objective_j_s"].get<double>());
   EXPECT_GT(m["ode_arm"]["electrical_input_j"].get<double>(), 0.0);
+  // The rest-to-rest baseline on the same arm, its objective that of the cubics it follows.
+  ASSERT_EQ(m["ode_arm_rest_to_rest"]["status"], "ok") << m["ode_arm_rest_to_rest"].dump();
+  EXPECT_GT(m["ode_arm_rest_to_rest"]["electrical_input_j"].get<double>(), 0.0);
+  EXPECT_LT(m["ode_arm_rest_to_rest"]["max_tracking_error_deg"][0].get<double>(), 2.0);
+  EXPECT_NEAR(m["ode_arm_rest_to_rest"]["model_integral_j_s"].get<double>(), m["ode_arm_rest_to_rest"]["planner_objective_j_s"].get<double>(),
+              1e-3 * m["ode_arm_rest_to_rest"]["planner_objective_j_s"].get<double>());
   const std::string trials = read(out / "trials.csv");
   EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 1 + 4 * 2) << trials;
   EXPECT_NE(r.out.find("Table 4"), std::string::npos) << r.out;
