@@ -1,12 +1,16 @@
-# bcisim_ml: classifiers (liblinear/libsvm SVMs, LDA, QDA, naive Bayes, kNN, MLP, one-vs-rest
-# wrapper) behind one interface with JSON save/load, PSO feature selection (paper 1, eq. 5-8), classifier metrics and
+# bcisim_ml: classifiers (liblinear/libsvm SVMs, logistic regression, LDA, QDA, naive Bayes, kNN, MLP, one-vs-rest
+# wrapper) behind one interface with JSON save/load, the Riemannian geometry of covariance matrices
+# (spd_geometry: mean, distance, tangent space), PSO feature selection (paper 1, eq. 5-8), classifier metrics and
 # the statistics (Friedman eq. 21-22, one-sample and Welch t-tests, the Student t quantile of the
 # control aggregates' confidence intervals), data splits.
 bcisim_library(bcisim_ml
   classifier.cpp
   json_matrix.cpp
   standard_scaler.cpp
+  liblinear_fit.cpp
   linear_svm.cpp
+  logistic_regression.cpp
+  spd_geometry.cpp
   svc.cpp
   lda.cpp
   qda.cpp

@@ -6,6 +6,7 @@
 #include "models/ml/knn.hpp"
 #include "models/ml/lda.hpp"
 #include "models/ml/linear_svm.hpp"
+#include "models/ml/logistic_regression.hpp"
 #include "models/ml/mlp.hpp"
 #include "models/ml/one_vs_rest.hpp"
 #include "models/ml/qda.hpp"
@@ -14,11 +15,12 @@
 namespace bcisim::ml {
 
 std::vector<std::string> classifier_names() {
-  return {"linear_svm", "svc", "svc_linear", "svc_sigmoid", "lda", "lda_shrinkage", "qda", "gaussian_nb", "knn", "mlp"};
+  return {"linear_svm", "logistic_regression", "svc", "svc_linear", "svc_sigmoid", "lda", "lda_shrinkage", "qda", "gaussian_nb", "knn", "mlp"};
 }
 
 std::unique_ptr<Classifier> make_classifier(const std::string& name) {
   if (name == LinearSvm::kName) return std::make_unique<LinearSvm>();
+  if (name == LogisticRegression::kName) return std::make_unique<LogisticRegression>();
   if (name == Svc::kName) return std::make_unique<Svc>();
   if (name == "svc_linear") return std::make_unique<Svc>(SvcParams{.kernel = SvcKernel::kLinear});
   // Paper 3's MSVM (svc.hpp): the sigmoid ("MLP") kernel with sklearn's defaults.

@@ -9,7 +9,7 @@
 
 namespace bcisim::ml {
 
-// Names: linear_svm, svc (RBF), svc_linear (SVC with the linear kernel), svc_sigmoid (SVC with
+// Names: linear_svm, logistic_regression (liblinear, as sklearn's solver='liblinear'), svc (RBF), svc_linear (SVC with the linear kernel), svc_sigmoid (SVC with
 // the sigmoid kernel, sklearn's defaults gamma 'scale', coef0 0; MATLAB's 'mlp' defaults are
 // kMatlabMlpKernelParams, svc.hpp), lda, lda_shrinkage, qda, gaussian_nb, knn, mlp; and
 // "ovr:<name>" for any of them: a OneVsRest (one_vs_rest.hpp) of that base with its defaults (for

@@ -48,11 +48,15 @@ person::ReachingPersonOptions person_options(const scenario::bhattacharyya::Onli
   return p;
 }
 
-ctl::CommandTableOptions command_options(const scenario::bhattacharyya::OnlineConfig& o) {
+// Table 1's set-points stay inside planner.limits (the planner's and the arm's range).
+ctl::CommandTableOptions command_options(const scenario::bhattacharyya::Sections& b) {
+  const auto& o = b.online;
   ctl::CommandTableOptions c;
   c.shoulder_moves_phi = o.mapping == "shoulder_moves_phi";
   c.step_deg = o.step;
   c.clamp_at_target = o.clamp_at_target;
+  c.lower_limit_deg = b.planner.limits.lower;
+  c.upper_limit_deg = b.planner.limits.upper;
   return c;
 }
 
@@ -87,7 +91,7 @@ OnlineRunResult simulate_online_run(const scenario::Scenario& sc, std::uint64_t 
   const ctl::SetPoint target{o.target_theta[static_cast<std::size_t>(r.target)], o.target_phi[static_cast<std::size_t>(r.target)]};
   const ctl::SetPoint start{o.start[0], o.start[1]};
   const person::ReachingPersonOptions seeing = person_options(o);
-  const ctl::CommandTableOptions table = command_options(o);
+  const ctl::CommandTableOptions table = command_options(b);
   const ctl::TwoLinkArmGeometry geometry = to_arm_geometry(b.planner.arm);
   const ctl::PlannerOptions planner = to_planner_options(b.planner);
   const ctl::SegmentOptimizer optimizer = segment_optimizer(b.planner, o.optimizer, planner_rng);
@@ -301,7 +305,8 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   // error and status ("ok" or "failed: <reason>").
   out.trials_csv = "subject,run,target_theta_deg,target_phi_deg,success,time_s,deviation_pct,decisions,intended_correct,energy_j_s,final_theta_deg,final_phi_deg";
   out.trials_csv += o.ode_arm ? ",arm_electrical_j,arm_max_error_deg,arm_status\n" : "\n";
-  std::vector<double> successes, deviations, energies, online_accuracy, arm_electrical, arm_error;
+  std::vector<double> successes, deviations, energies, arm_electrical, arm_error;
+  std::int64_t decisions = 0, decisions_as_intended = 0;
   std::int64_t failed_runs = 0;
   std::vector<std::vector<double>> times(o.target_theta.size());
   std::vector<int> runs_per_target(o.target_theta.size(), 0);
@@ -326,7 +331,8 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
         arm_error.push_back(r.arm_max_error_deg);
       }
       energies.push_back(r.energy_j_s);
-      online_accuracy.push_back(r.decisions > 0 ? 100.0 * r.intended_correct / r.decisions : 0.0);
+      decisions += r.decisions;
+      decisions_as_intended += r.intended_correct;
       ++runs_per_target[static_cast<std::size_t>(r.target)];
       if (r.success) times[static_cast<std::size_t>(r.target)].push_back(r.time_s);
       out.trials_csv += std::to_string(index) + "," + std::to_string(run) + "," + format_double("%g", o.target_theta[static_cast<std::size_t>(r.target)]) +
@@ -371,7 +377,11 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   }
   out.metrics["targets"] = targets;
   out.metrics["energy_per_run_j_s"] = mean_of(energies);
-  out.metrics["online_accuracy_pct"] = mean_of(online_accuracy);
+  // Pooled over every decision of every run (a mean of per-run rates would weigh a one-decision
+  // run like a 240-decision one, and a run ends on a correct decision when it hits).
+  const double online_accuracy_pct = decisions > 0 ? 100.0 * static_cast<double>(decisions_as_intended) / static_cast<double>(decisions) : 0.0;
+  out.metrics["online_accuracy_pct"] = online_accuracy_pct;
+  out.metrics["decisions"] = decisions;
   out.metrics["per_subject"] = subjects;
   // The arm's link lengths, for drawing its poses (scripts/plot.py bhattacharyya-run).
   out.metrics["arm"] = ordered_json{{"upper_length_m", b.planner.arm.upper_length}, {"fore_length_m", b.planner.arm.fore_length}};
@@ -392,7 +402,7 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
          std::to_string(runs_per_target[k]) + "]" + (k < std::size(kPaperTimeS) ? " | " + format_double("%g", kPaperTimeS[k]) : std::string()) + ";";
   }
   t += "\n  energy per run " + format_double("%.1f", mean_of(energies)) + " J s; decoder online accuracy against the intention " +
-       format_double("%.1f", mean_of(online_accuracy)) + " %\n";
+       format_double("%.1f", online_accuracy_pct) + " % of " + std::to_string(decisions) + " decisions\n";
   if (o.ode_arm) {
     t += "  ODE arm: motors drew " + (arm_electrical.empty() ? std::string("n/a") : format_double("%.1f", mean_of(arm_electrical)) + " J") +
          " per run, largest tracking error " + format_double("%.2f", out.metrics["ode_arm"]["max_tracking_error_deg"].get<double>()) + " deg, " +

@@ -19,7 +19,7 @@
 // space distance left / the start's distance to the target (our definition; the paper gives
 // none); the time to reach each of the targets (successful runs, from the first decision to the
 // end of the last segment); the energy of a run (the sum of its segments' F_K, J s); beside them
-// the decoder's online accuracy against the person's intention.
+// the decoder's online accuracy against the person's intention (pooled over all decisions).
 // The arm is the planned trajectory itself (the paper's simulated arm), or with online.ode_arm
 // also the ODE arm with its CVODE motors following every planned segment on 1 ms physics events
 // (the plans keep planner.limits, so the motors can follow them); a failed arm ends the run as

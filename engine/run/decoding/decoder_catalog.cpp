@@ -7,6 +7,7 @@
 #include "models/decoders/rakshit2020/mi_decoder.hpp"
 #include "models/decoders/rakshit2020/p300_decoder.hpp"
 #include "models/decoders/rakshit2020/ssvep_decoder.hpp"
+#include "models/decoders/riemannian_decoder.hpp"
 
 namespace bcisim::run {
 namespace {
@@ -126,6 +127,17 @@ DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, scenario::rak
       o.analysis_s = 0.0;  // the whole window
       o.screening.z_max = 0.0;
       plan.references.push_back({"CSP + LDA, whole window", factory<decoders::MiDecoder>(o)});
+    }
+    // References: Riemannian geometry on the same channels, band and whole window (Barachant et
+    // al. 2012, 2013): minimum distance to the mean, and the tangent space with logistic regression.
+    for (const auto& [label, method] : std::vector<std::pair<std::string, decoders::RiemannianMethod>>{
+             {"Riemannian MDM", decoders::RiemannianMethod::kMdm}, {"Tangent space + LR", decoders::RiemannianMethod::kTangentSpace}}) {
+      decoders::RiemannianDecoderOptions o;
+      o.method = method;
+      o.fs_hz = base.fs_hz;
+      o.window_s = base.window_s;
+      o.processing_time_s = base.processing_time_s;
+      plan.references.push_back({label, factory<decoders::RiemannianDecoder>(o)});
     }
   } else if (family == DecoderFamily::kP300) {
     plan.epochs = EpochFamily::kP300;

@@ -240,8 +240,8 @@ void visit_fields(V& v, IwoConfig& c) {
 
 struct JointLimitsConfig {
   bool enforce = true;
-  double lower = 0.0;
-  double upper = 120.0;
+  double lower = 5.0;
+  double upper = 115.0;
   double speed = 45.0;
   double penalty = 1000.0;
   bool operator==(const JointLimitsConfig&) const = default;
@@ -253,8 +253,11 @@ void visit_fields(V& v, JointLimitsConfig& c) {
             {.doc = "Keep every planned segment inside the arm's joint and speed limits, by an exact penalty on eq. (7) (our addition: the "
                     "paper's criterion is unconstrained, and its free optimum swings the arm at several hundred deg/s (about 390 along Fig. 5's path), which the ODE arm's motors "
                     "cannot follow; false = the paper's criterion as printed)"});
-  v.number("lower", c.lower, {.unit = "deg", .min = -180, .max = 180, .doc = "Lowest angle of either joint (robots/bhattacharyya_2dof.urdf: 0)"});
-  v.number("upper", c.upper, {.unit = "deg", .min = -180, .max = 360, .doc = "Highest angle of either joint (the URDF: 120)"});
+  v.number("lower", c.lower,
+           {.unit = "deg", .min = -180, .max = 180,
+            .doc = "Lowest angle of either joint, planned and commanded (Table 1's set-points stop here): 5 deg inside the hard stop of "
+                   "robots/bhattacharyya_2dof.urdf (0), so that a tracking error never runs the ODE arm into it"});
+  v.number("upper", c.upper, {.unit = "deg", .min = -180, .max = 360, .doc = "Highest angle of either joint, planned and commanded: 5 deg inside the URDF's hard stop (120)"});
   v.number("speed", c.speed, {.unit = "deg/s", .min = 0, .min_exclusive = true, .max = 3600, .doc = "Highest joint speed (the URDF: 45)"});
   v.number("penalty", c.penalty,
            {.unit = "J*s per rad or rad/s", .min = 0, .min_exclusive = true, .max = 1e9,
@@ -314,8 +317,9 @@ void visit_fields(V& v, PlannerConfig& c) {
             {.min = 0, .max = 1000000, .doc = "Stop when the best value stayed exactly the same this many iterations (Section 2.2: 20); 0 = never"});
   v.integer("runs", c.runs, {.min = 1, .max = 10000, .doc = "Independent seeded runs per optimiser (Table 4 reports averages)"});
   v.boolean("ode_arm", c.ode_arm,
-            {.doc = "Also drive the ODE arm (robots/bhattacharyya_2dof.urdf, CVODE motors) along the first optimiser's first plan "
-                    "and compare eq. (6)'s energy with the arm's mechanical and the motors' electrical energy"});
+            {.doc = "Also drive the ODE arm (robots/bhattacharyya_2dof.urdf, CVODE motors) along the first optimiser's run 0 that keeps "
+                    "planner.limits, and along rest-to-rest cubics through the same via-points, and compare eq. (6)'s energy with the "
+                    "arm's mechanical and the motors' electrical energy"});
 }
 
 // ---- The online experiment (`bhattacharyya/online`, Section 4.2 and Table 3) -------------------

@@ -11,7 +11,7 @@
 namespace bcisim::scenario::rakshit2020 {
 
 // models/ml's classifier names (ml::classifier_names()); a test checks the two lists agree.
-inline constexpr std::array<std::string_view, 10> kClassifierChoices{"linear_svm", "svc", "svc_linear", "svc_sigmoid", "lda", "lda_shrinkage",
+inline constexpr std::array<std::string_view, 11> kClassifierChoices{"linear_svm", "logistic_regression", "svc", "svc_linear", "svc_sigmoid", "lda", "lda_shrinkage",
                                                                     "qda", "gaussian_nb", "knn", "mlp"};
 inline constexpr std::array<std::string_view, 3> kDecoderFamilyChoices{"ssvep", "mi", "p300"};
 

@@ -205,8 +205,8 @@ TEST(BhattacharyyaPlanner, BadInputIsRefusedAndNothingIsWritten) {
       {"planner.de.population=3", "planner.de.population: expected an integer in [4, 10000], got 3"},
       {"planner.de.crossover=1.5", "planner.de.crossover: expected a number in [0, 1], got 1.5"},
       {"planner.arm.upper_mass=3", "planner.arm.upper_mass: expected 2 (the ODE arm's"},
-      {"planner.limits.upper=-10", "planner.limits.upper: expected above planner.limits.lower (0 deg), got -10"},
-      {"planner.limits.upper=80", "planner.via_theta: expected angles inside planner.limits [0, 80] deg, or planner.limits.enforce: false, got 90"},
+      {"planner.limits.upper=-10", "planner.limits.upper: expected above planner.limits.lower (5 deg), got -10"},
+      {"planner.limits.upper=80", "planner.via_theta: expected angles inside planner.limits [5, 80] deg, or planner.limits.enforce: false, got 90"},
       {"planner.limits.speed=0", "planner.limits.speed: expected a number in (0, 3600] (deg/s), got 0"},
   };
   for (const BadPlanner& c : cases) {
@@ -319,8 +319,8 @@ TEST(BhattacharyyaOnline, BadInputIsRefusedAndNothingIsWritten) {
       {"online.target_phi=[30]", "online.target_phi: expected as many values as online.target_theta (5)"},
       {"online.start=[20]", "online.start: expected a list of numbers in [0, 120] (deg) with exactly 2 elements"},
       {"online.oracle_accuracy=1.5", "online.oracle_accuracy: expected a number in [0, 1], got 1.5"},
-      {"planner.limits.upper=50", "online.target_theta: expected angles inside planner.limits [0, 50] deg, or planner.limits.enforce: false, got 60"},
-      {"online.ode_arm=true --set online.start=[0,25]",
+      {"planner.limits.upper=50", "online.target_theta: expected angles inside planner.limits [5, 50] deg, or planner.limits.enforce: false, got 60"},
+      {"online.ode_arm=true --set planner.limits.lower=0 --set online.start=[0,25]",
        "online.start: expected angles strictly inside (0, 120) deg, the ODE arm's joint limits, or online.ode_arm: false, got 0"},
       {"online.ode_arm=true --set planner.arm.fore_mass=2", "planner.arm.fore_mass: expected 1.5 (the ODE arm's, robots/bhattacharyya_2dof.urdf), or online.ode_arm: false"},
   };
