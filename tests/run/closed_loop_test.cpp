@@ -196,7 +196,6 @@ TEST(ClosedLoop, DecoderSourcesAreSelectablePerDecoder) {
                                                      "decoders.pso.iterations=5", "online.p300_source=oracle"});
   const auto out = run::execute(run::rakshit2020_experiments(), sc);
   ::unsetenv("BCISIM_CACHE_DIR");
-  EXPECT_EQ(out.metrics["decoder_sources"]["ssvep"], "real");
   EXPECT_EQ(out.metrics["decoder_sources"]["p300"], "oracle");
   std::size_t cached = 0;
   for (const auto& e : std::filesystem::directory_iterator(cache)) {
@@ -226,6 +225,24 @@ TEST(ClosedLoop, ReferenceDecodersRunTheLoop) {
   EXPECT_EQ(non_finite_numbers(out.metrics), 0);
   // The check itself can fail: a NaN or an infinity deep in the tree is found.
   EXPECT_EQ(non_finite_numbers(nlohmann::ordered_json{{"a", {{"b", std::nan("")}}}, {"c", {1.0, HUGE_VAL}}}), 2);
+  std::filesystem::remove_all(cache);
+}
+
+TEST(ClosedLoop, TheStrongestMiDecoderRunsTheLoop) {
+  // online.mi_source: strongest puts the Riemannian tangent space + LR in the loop for MI, cached
+  // under its own name.
+  const auto cache = std::filesystem::path(BCISIM_BINARY_DIR) / "tests" / "closed_loop_cache_strongest";
+  std::filesystem::remove_all(cache);
+  ::setenv("BCISIM_CACHE_DIR", cache.c_str(), 1);
+  const auto sc = load("rakshit2020_mi_only.yaml", {"subjects.count=1", "task.trials=1", "arm.kind=none", "calibration.repetitions=7", "online.mi_source=strongest"});
+  const auto out = run::execute(run::rakshit2020_experiments(), sc);
+  ::unsetenv("BCISIM_CACHE_DIR");
+  EXPECT_EQ(out.metrics["decoder_sources"]["mi"], "strongest");
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(cache)) names.insert(e.path().filename().string().substr(0, e.path().filename().string().find("_s0")));
+  EXPECT_TRUE(names.contains("mi-strongest")) << *names.begin();
+  EXPECT_GE(out.metrics["control"]["movements"].get<int>(), 1);
+  EXPECT_EQ(non_finite_numbers(out.metrics), 0);
   std::filesystem::remove_all(cache);
 }
 

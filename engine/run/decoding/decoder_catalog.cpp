@@ -139,6 +139,7 @@ DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, scenario::rak
       o.processing_time_s = base.processing_time_s;
       plan.references.push_back({label, factory<decoders::RiemannianDecoder>(o)});
     }
+    plan.strongest = plan.references.back();  // Tangent space + LR (MOABB's best general MI pipeline)
   } else if (family == DecoderFamily::kP300) {
     plan.epochs = EpochFamily::kP300;
     plan.paper_ca_percent = 93.3;

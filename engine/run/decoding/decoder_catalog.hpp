@@ -26,6 +26,9 @@ struct DecoderFamilyPlan {
   // Field-standard methods that are NOT the paper's, evaluated on the same epochs so that a
   // reader can tell the signal's difficulty from the paper pipeline's performance.
   std::vector<NamedFactory> references;
+  // The strongest published method bcisim has for the family (online.source: strongest); empty
+  // name when there is none yet (MI only so far: one of `references`).
+  NamedFactory strongest;
   double paper_ca_percent = 0.0;            // Table V average, for side-by-side printing
 };
 

@@ -118,11 +118,14 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
     const std::string name(scenario::rakshit2020::to_string(family));
     const DecoderFamilyPlan plan = decoder_family_plan(sc, family);
     // online.<family>_source: reference swaps the paper's pipeline for the family's reference
-    // method (its own cache entry).
-    const bool reference = scenario::rakshit2020::decoder_source(sc.rakshit2020.online, family) == scenario::rakshit2020::DecoderSource::kReference;
+    // method, strongest for its strongest method (each its own cache entry).
+    const auto source = scenario::rakshit2020::decoder_source(sc.rakshit2020.online, family);
+    const bool reference = source == scenario::rakshit2020::DecoderSource::kReference;
+    const bool strongest = source == scenario::rakshit2020::DecoderSource::kStrongest;
     if (reference && plan.references.empty()) throw std::logic_error("no reference decoder for " + name);
-    const DecoderFactory& make = reference ? plan.references.front().make : plan.configured;
-    const std::string model = reference ? name + "-reference" : name;
+    if (strongest && !plan.strongest.make) throw std::logic_error("no strongest decoder for " + name);
+    const DecoderFactory& make = reference ? plan.references.front().make : strongest ? plan.strongest.make : plan.configured;
+    const std::string model = reference ? name + "-reference" : strongest ? name + "-strongest" : name;
     std::unique_ptr<decoders::Decoder> decoder = make();
     const std::filesystem::path file = cache_dir.empty() ? std::filesystem::path{} : cache_file(cache_dir, sc, index, model);
     const bool erp = is_erp(family);

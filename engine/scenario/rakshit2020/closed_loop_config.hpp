@@ -160,19 +160,23 @@ inline DecoderFamily decoder_family_named(std::string_view name) {
 }
 
 // Where a decoder's decisions come from.
-enum class DecoderSource { kReal, kOracle, kReference, kDefault /* per-family override only: online.source */ };
-inline constexpr std::array<EnumChoice<DecoderSource>, 3> kDecoderSourceChoices{{
+enum class DecoderSource { kReal, kOracle, kReference, kStrongest, kDefault /* per-family override only: online.source */ };
+inline constexpr std::array<EnumChoice<DecoderSource>, 4> kDecoderSourceChoices{{
     {DecoderSource::kReal, "real", "the decoders of Section III calibrated per subject on a simulated calibration session"},
     {DecoderSource::kOracle, "oracle", "their oracle twins (the *_oracle sections), which read the person's true state"},
     {DecoderSource::kReference, "reference",
      "the field-standard methods of `bcisim evaluate`'s reference table (CCA + LDA, CSP + LDA, ERP waveform + shrinkage LDA; not the "
      "paper's), calibrated the same way (no ErrP reference: errp falls back to real)"},
+    {DecoderSource::kStrongest, "strongest",
+     "the strongest published method bcisim has for the family, calibrated the same way: MI, the Riemannian tangent space + logistic "
+     "regression (Barachant et al. 2013); SSVEP and P300 have none yet and fall back to their reference, the ErrP to its real decoder"},
 }};
-inline constexpr std::array<EnumChoice<DecoderSource>, 4> kDecoderOverrideChoices{{
+inline constexpr std::array<EnumChoice<DecoderSource>, 5> kDecoderOverrideChoices{{
     {DecoderSource::kDefault, "default", "online.source"},
     {DecoderSource::kReal, "real", "the paper's decoder"},
     {DecoderSource::kOracle, "oracle", "its oracle twin"},
     {DecoderSource::kReference, "reference", "the reference method"},
+    {DecoderSource::kStrongest, "strongest", "the strongest method bcisim has (MI only; refused for the other families)"},
 }};
 constexpr std::string_view to_string(DecoderSource s) {
   for (const auto& c : kDecoderOverrideChoices)
@@ -242,16 +246,19 @@ void visit_fields(V& v, OnlineConfig& c) {
   v.section("errp_oracle", c.errp_oracle, {.doc = "Oracle twin of the ErrP decoder (source: oracle)."});
 }
 
-// The source (real, oracle or reference; never kDefault) of one decoder family. The ErrP has no
-// reference method: reference by default (online.source) means its real decoder; asking for it
-// explicitly (errp_source: reference) is refused at load.
+// The source (real, oracle, reference or strongest; never kDefault) of one decoder family. The
+// ErrP has no reference method: reference (or strongest) by default (online.source) means its real
+// decoder; asking for it explicitly (errp_source: reference) is refused at load. Only MI has a
+// strongest method yet: strongest by default means the reference for SSVEP and P300, and asking
+// for it explicitly (ssvep_source / p300_source: strongest) is refused at load.
 inline DecoderSource decoder_source(const OnlineConfig& c, DecoderFamily family) {
   const DecoderSource o = family == DecoderFamily::kSsvep ? c.ssvep_source
                           : family == DecoderFamily::kMi  ? c.mi_source
                           : family == DecoderFamily::kP300 ? c.p300_source
                                                            : c.errp_source;
   const DecoderSource source = o == DecoderSource::kDefault ? c.source : o;
-  if (family == DecoderFamily::kErrp && source == DecoderSource::kReference) return DecoderSource::kReal;
+  if (family == DecoderFamily::kErrp && (source == DecoderSource::kReference || source == DecoderSource::kStrongest)) return DecoderSource::kReal;
+  if (source == DecoderSource::kStrongest && family != DecoderFamily::kMi) return DecoderSource::kReference;
   return source;
 }
 
