@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "models/dsp/iir_design.hpp"
+#include "models/dsp/sos_filtfilt.hpp"
+
 namespace bcisim::decoders {
 
 namespace {
@@ -38,6 +41,15 @@ void check_options(const CcaSsvepDecoderOptions& o) {
     throw std::invalid_argument("cca ssvep decoder: the band must satisfy 0 < low_hz < high_hz < fs_hz / 2");
   }
   if (!(o.processing_time_s >= 0.0)) throw std::invalid_argument("cca ssvep decoder: processing_time_s must be >= 0");
+  for (double low : o.sub_band_low_hz) {
+    if (!(low > 0.0 && low < o.sub_band_high_hz && o.sub_band_high_hz < o.fs_hz / 2.0)) {
+      throw std::invalid_argument("cca ssvep decoder: every sub-band must satisfy 0 < low < sub_band_high_hz < fs_hz / 2");
+    }
+  }
+  if (!o.sub_band_low_hz.empty() && (o.sub_band_order < 1 || !(o.sub_band_ripple_db > 0.0) || !std::isfinite(o.weight_a) ||
+                                     !std::isfinite(o.weight_b))) {
+    throw std::invalid_argument("cca ssvep decoder: the filter bank needs order >= 1, ripple > 0 dB and finite weights");
+  }
 }
 
 // The window length of validated options (so that a bad window_s is reported as such).
@@ -135,6 +147,20 @@ void CcaSsvepDecoder::update_spec() {
   spec_ = PreprocessSpec{};
   spec_.band = {dsp::BandType::kBandpass, options_.low_hz, options_.high_hz};
   spec_.channels = options_.channels;
+  bank_.clear();
+  for (double low : options_.sub_band_low_hz) {
+    bank_.push_back(dsp::design_cheby1(options_.sub_band_order, options_.sub_band_ripple_db,
+                                       dsp::BandSpec{dsp::BandType::kBandpass, low, options_.sub_band_high_hz}, options_.fs_hz));
+  }
+}
+
+CcaSsvepDecoderOptions fbcca_options(CcaSsvepDecoderOptions base) {
+  base.sub_band_low_hz = {6.0, 12.0, 18.0, 24.0, 30.0};
+  base.sub_band_high_hz = 80.0;
+  base.harmonics = 5;
+  base.low_hz = 3.0;
+  base.high_hz = 90.0;
+  return base;
 }
 
 std::vector<int> CcaSsvepDecoder::labels() const {
@@ -153,7 +179,18 @@ void CcaSsvepDecoder::check_window(const Eigen::MatrixXd& window) const {
 
 Eigen::VectorXd CcaSsvepDecoder::correlations(const Eigen::MatrixXd& window) const {
   check_window(window);
-  return cca_correlations(window, references_);
+  return features(window, references_);
+}
+
+Eigen::VectorXd CcaSsvepDecoder::features(const Eigen::MatrixXd& data, const CcaReferences& references) const {
+  if (bank_.empty()) return cca_correlations(data, references);
+  // FBCCA, Chen et al. 2015 eq. (6)-(7): sum_n (n^-a + b) rho_k(n)^2.
+  Eigen::VectorXd combined = Eigen::VectorXd::Zero(references.frequency_count());
+  for (std::size_t n = 0; n < bank_.size(); ++n) {
+    const double w = std::pow(static_cast<double>(n + 1), -options_.weight_a) + options_.weight_b;
+    combined += w * cca_correlations(dsp::sosfiltfilt_rows(bank_[n], data), references).array().square().matrix();
+  }
+  return combined;
 }
 
 int CcaSsvepDecoder::argmax_frequency(const Eigen::MatrixXd& window) const {
@@ -177,6 +214,7 @@ void CcaSsvepDecoder::calibrate(const std::vector<Epoch>& epochs, kernel::Random
   Eigen::MatrixXd x(static_cast<Eigen::Index>(epochs.size()), frequencies);
   ml::Labels y;
   std::vector<bool> seen(static_cast<std::size_t>(frequencies) + 1, false);
+
   for (std::size_t i = 0; i < epochs.size(); ++i) {
     const Epoch& e = epochs[i];
     if (e.data.rows() != rows || e.data.cols() != cols) throw std::invalid_argument("cca ssvep decoder: epochs differ in shape");
@@ -184,7 +222,7 @@ void CcaSsvepDecoder::calibrate(const std::vector<Epoch>& epochs, kernel::Random
       throw std::invalid_argument("cca ssvep decoder: labels must be 0.." + std::to_string(frequencies));
     }
     seen[static_cast<std::size_t>(e.label)] = true;
-    x.row(static_cast<Eigen::Index>(i)) = cca_correlations(e.data, references).transpose();
+    x.row(static_cast<Eigen::Index>(i)) = features(e.data, references).transpose();
     y.push_back(e.label);
   }
   if (std::find(seen.begin(), seen.end(), false) != seen.end()) {
@@ -229,6 +267,15 @@ nlohmann::json CcaSsvepDecoder::to_json() const {
                   {"fs_hz", options_.fs_hz},             {"window_s", options_.window_s},
                   {"channels", options_.channels},       {"low_hz", options_.low_hz},
                   {"high_hz", options_.high_hz},         {"processing_time_s", options_.processing_time_s}};
+  // FBCCA's filter bank (standard CCA writes none, so its models are unchanged).
+  if (!options_.sub_band_low_hz.empty()) {
+    j["options"]["sub_band_low_hz"] = options_.sub_band_low_hz;
+    j["options"]["sub_band_high_hz"] = options_.sub_band_high_hz;
+    j["options"]["sub_band_order"] = options_.sub_band_order;
+    j["options"]["sub_band_ripple_db"] = options_.sub_band_ripple_db;
+    j["options"]["weight_a"] = options_.weight_a;
+    j["options"]["weight_b"] = options_.weight_b;
+  }
   // The references are a function of the options and the window length: rebuilt on load.
   j["window_samples"] = window_samples();
   j["lda"] = calibrated() ? lda_.to_json() : nlohmann::json(nullptr);
@@ -247,6 +294,14 @@ void CcaSsvepDecoder::load_json(const nlohmann::json& j) {
   opt.low_hz = o.at("low_hz").get<double>();
   opt.high_hz = o.at("high_hz").get<double>();
   opt.processing_time_s = o.at("processing_time_s").get<double>();
+  if (o.contains("sub_band_low_hz")) {
+    opt.sub_band_low_hz = o.at("sub_band_low_hz").get<std::vector<double>>();
+    opt.sub_band_high_hz = o.at("sub_band_high_hz").get<double>();
+    opt.sub_band_order = o.at("sub_band_order").get<int>();
+    opt.sub_band_ripple_db = o.at("sub_band_ripple_db").get<double>();
+    opt.weight_a = o.at("weight_a").get<double>();
+    opt.weight_b = o.at("weight_b").get<double>();
+  }
   CcaSsvepDecoder loaded(opt);  // validates the options
   const int samples = j.at("window_samples").get<int>();
   if (samples != loaded.window_samples()) {

@@ -30,10 +30,23 @@
 //
 // Preprocessing: O1, O2, CAR and the 0.1-30 Hz 6th-order elliptic band-pass, the same electrodes
 // and spec as the paper's SSVEP decoder, so that the two decoders see the same signal (tested).
+//
+// Filter-bank CCA (FBCCA; Chen, Wang, Gao, Jung and Gao, J. Neural Eng. 12, 046008, 2015), when
+// sub_band_low_hz is not empty: each window is filtered into N sub-bands [low_n, sub_band_high_hz]
+// by zero-phase (forward-backward, scipy's sosfiltfilt) Chebyshev type I band-passes (Chen's
+// filter type, order sub_band_order, ripple sub_band_ripple_db), standard CCA runs on each, and
+// the feature of frequency k is
+//   rho~_k = sum_n w(n) rho_k(n)^2,   w(n) = n^-a + b   (Chen's eq. 6-7, a = 1.25, b = 0.25).
+// Chen's sub-bands start at 8 n Hz for stimuli of 8-15.8 Hz (the first must start below the
+// lowest stimulus); bcisim's default for Rakshit's 7, 10 and 12 Hz LEDs starts at 6 n Hz, n = 1..5,
+// up to 80 Hz, at 200 Hz sampling, with Nh = 5 harmonics (Chen's). The decoder's band-pass must
+// then pass the sub-bands (the reference factory sets 3-90 Hz). correlations() returns rho~, and
+// the argmax and the LDA work on it exactly as on rho.
 #include <string>
 #include <vector>
 
 #include "models/decoders/decoder.hpp"
+#include "models/dsp/sos.hpp"
 #include "models/ml/lda.hpp"
 
 namespace bcisim::decoders {
@@ -86,7 +99,16 @@ struct CcaSsvepDecoderOptions {
   // Modelled processing time of one decode(): Table V's SSVEP "Time (s)", so that online timing
   // is comparable with the paper's decoder (CCA itself is far cheaper).
   double processing_time_s = 0.091;
+  // FBCCA (see the header comment); empty = standard CCA.
+  std::vector<double> sub_band_low_hz;
+  double sub_band_high_hz = 80.0;
+  int sub_band_order = 4;
+  double sub_band_ripple_db = 0.5;
+  double weight_a = 1.25;
+  double weight_b = 0.25;
 };
+// The FBCCA options of the header comment for bcisim's LEDs (7, 10, 12 Hz at 200 Hz).
+CcaSsvepDecoderOptions fbcca_options(CcaSsvepDecoderOptions base);
 
 class CcaSsvepDecoder final : public Decoder {
  public:
@@ -118,6 +140,8 @@ class CcaSsvepDecoder final : public Decoder {
   int window_samples() const { return references_.samples(); }
   const CcaReferences& references() const { return references_; }
   const ml::Lda& lda() const { return lda_; }
+  bool filter_bank() const { return !bank_.empty(); }
+  const std::vector<dsp::Sos>& sub_bands() const { return bank_; }
 
   // (rho_1..rho_F) of a window of channels.size() x window_samples(); usable before calibration.
   // Throws std::invalid_argument for another shape.
@@ -130,11 +154,13 @@ class CcaSsvepDecoder final : public Decoder {
  private:
   void update_spec();
   void check_window(const Eigen::MatrixXd& window) const;
+  Eigen::VectorXd features(const Eigen::MatrixXd& data, const CcaReferences& references) const;  // rho or FBCCA's rho~
 
   CcaSsvepDecoderOptions options_;
   PreprocessSpec spec_;
   CcaReferences references_;
   ml::Lda lda_;
+  std::vector<dsp::Sos> bank_;  // FBCCA's sub-band filters (empty: standard CCA)
 };
 
 }  // namespace bcisim::decoders

@@ -101,4 +101,21 @@ Zpk butter_prototype(int order_n) {
   return out;
 }
 
+Zpk cheby1_prototype(int order_n, double rp_db) {
+  if (order_n < 1) throw std::invalid_argument("cheby1_prototype: order must be >= 1");
+  if (!(rp_db > 0.0) || !std::isfinite(rp_db)) throw std::invalid_argument("cheby1_prototype: the ripple must be finite and > 0 dB");
+  const double eps = std::sqrt(std::pow(10.0, 0.1 * rp_db) - 1.0);
+  const double mu = std::asinh(1.0 / eps) / order_n;
+  Zpk out;
+  Complex product(1.0, 0.0);
+  for (int m = -order_n + 1; m < order_n; m += 2) {
+    const Complex p = -std::sinh(Complex(mu, std::numbers::pi * m / (2.0 * order_n)));
+    out.poles.push_back(p);
+    product *= -p;
+  }
+  out.gain = product.real();
+  if (order_n % 2 == 0) out.gain /= std::sqrt(1.0 + eps * eps);
+  return out;
+}
+
 }  // namespace bcisim::dsp

@@ -15,4 +15,9 @@ Zpk ellip_prototype(int order_n, double rp_db, double rs_db);
 // Butterworth prototype: poles -exp(j pi m / (2N)), m = -N+1, -N+3, ..., N-1 (scipy.signal.buttap).
 Zpk butter_prototype(int order_n);
 
+// Chebyshev type I prototype with rp_db passband ripple (scipy.signal.cheb1ap): eps =
+// sqrt(10^(rp/10) - 1), mu = asinh(1 / eps) / N, poles -sinh(mu + j pi m / (2N)) for the same m,
+// no zeros; gain prod(-p), divided by sqrt(1 + eps^2) for even N (the passband PEAK is 1).
+Zpk cheby1_prototype(int order_n, double rp_db);
+
 }  // namespace bcisim::dsp

@@ -57,6 +57,14 @@ Zpk design_butter_zpk(int order_n, const BandSpec& band, double fs_hz) {
   return to_digital(butter_prototype(order_n), band, fs_hz);
 }
 
+Zpk design_cheby1_zpk(int order_n, double rp_db, const BandSpec& band, double fs_hz) {
+  return to_digital(cheby1_prototype(order_n, rp_db), band, fs_hz);
+}
+
+Sos design_cheby1(int order_n, double rp_db, const BandSpec& band, double fs_hz) {
+  return zpk_to_sos(design_cheby1_zpk(order_n, rp_db, band, fs_hz));
+}
+
 Sos design_ellip(int order_n, double rp_db, double rs_db, const BandSpec& band, double fs_hz) {
   return zpk_to_sos(design_ellip_zpk(order_n, rp_db, rs_db, band, fs_hz));
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Digital IIR design in second-order sections with the semantics of
-// scipy.signal.ellip / butter(N, Wn, btype, output='sos', fs=fs):
+// scipy.signal.ellip / butter / cheby1(N, Wn, btype, output='sos', fs=fs):
 //   1. normalised analogue lowpass prototype (analog_prototypes.hpp);
 //   2. band edges pre-warped for the bilinear transform, scipy's way: with fs' = 2 (edges as a
 //      fraction of Nyquist, Wn = f / (fs/2)), warped = 2 fs' tan(pi Wn / fs') rad/s;
@@ -30,10 +30,14 @@ struct BandSpec {
 // Digital zpk of the design (before grouping into sections).
 Zpk design_ellip_zpk(int order_n, double rp_db, double rs_db, const BandSpec& band, double fs_hz);
 Zpk design_butter_zpk(int order_n, const BandSpec& band, double fs_hz);
+Zpk design_cheby1_zpk(int order_n, double rp_db, const BandSpec& band, double fs_hz);
 
 // scipy.signal.ellip(order_n, rp_db, rs_db, edges, btype, output='sos', fs=fs_hz).
 Sos design_ellip(int order_n, double rp_db, double rs_db, const BandSpec& band, double fs_hz);
 // scipy.signal.butter(order_n, edges, btype, output='sos', fs=fs_hz); edges at -3 dB.
 Sos design_butter(int order_n, const BandSpec& band, double fs_hz);
+// scipy.signal.cheby1(order_n, rp_db, edges, btype, output='sos', fs=fs_hz); edges where the gain
+// leaves the ripple band (the filter bank of FBCCA, Chen et al. 2015).
+Sos design_cheby1(int order_n, double rp_db, const BandSpec& band, double fs_hz);
 
 }  // namespace bcisim::dsp

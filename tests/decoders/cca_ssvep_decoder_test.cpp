@@ -241,6 +241,44 @@ TEST(CcaSsvep, JsonRoundTripDecidesBitForBit) {
   EXPECT_THROW(d.load_json(decoders::SsvepDecoder{}.to_json()), std::invalid_argument);
 }
 
+// FBCCA (Chen et al. 2015): the filter bank learns the rest class on synthetic SSVEPs like plain
+// CCA, round-trips through JSON with its sub-bands, and refuses a sub-band outside (0, fs / 2).
+// Its sections and rho~ are compared with scipy by tests/oracle/test_cca_oracle.py.
+TEST(CcaSsvep, FilterBankCcaDecidesAndRoundTrips) {
+  // A clear SSVEP (3 uV in 5 uV of white noise). On these synthetic windows (three harmonics,
+  // white noise up to 100 Hz, two channels) FBCCA's higher sub-bands and extra harmonics hold
+  // only noise, so at weaker amplitudes it trails plain CCA (printed): its gain needs harmonics
+  // that real SSVEPs have and these windows do not.
+  const std::vector<Epoch> train = synthetic_epochs(20, 3.0, 5);
+  const std::vector<Epoch> test = synthetic_epochs(10, 3.0, 6);
+  CcaSsvepDecoder fb(decoders::fbcca_options({}));
+  ASSERT_TRUE(fb.filter_bank());
+  EXPECT_EQ(fb.sub_bands().size(), 5u);
+  EXPECT_EQ(fb.preprocess().band.f2_hz, 90.0);
+  kernel::RandomStream rng = kernel::RandomStream::from_seed(9);
+  fb.calibrate(train, rng);
+  CcaSsvepDecoder plain;
+  plain.calibrate(train, rng);
+  std::printf("argmax: CCA %.1f %%, FBCCA %.1f %%; with rest: CCA %.1f %%, FBCCA %.1f %%\n", argmax_accuracy(plain, test), argmax_accuracy(fb, test),
+              evaluate(plain, test).ca, evaluate(fb, test).ca);
+  int correct = 0;
+  for (const Epoch& e : test) correct += fb.decode(e.data).label == e.label;
+  EXPECT_GT(correct, static_cast<int>(0.9 * static_cast<double>(test.size())));
+  CcaSsvepDecoder loaded;
+  loaded.load_json(nlohmann::json::parse(fb.to_json().dump()));
+  EXPECT_TRUE(loaded.filter_bank());
+  EXPECT_EQ(loaded.to_json().dump(), fb.to_json().dump());
+  for (const Epoch& e : test) EXPECT_EQ(loaded.correlations(e.data), fb.correlations(e.data));
+  // Plain CCA writes no filter bank (its saved models are as before).
+  EXPECT_FALSE(CcaSsvepDecoder{}.to_json()["options"].contains("sub_band_low_hz"));
+  CcaSsvepDecoderOptions bad = decoders::fbcca_options({});
+  bad.sub_band_high_hz = 120.0;
+  EXPECT_THROW(CcaSsvepDecoder{bad}, std::invalid_argument);
+  bad = decoders::fbcca_options({});
+  bad.sub_band_low_hz.push_back(0.0);
+  EXPECT_THROW(CcaSsvepDecoder{bad}, std::invalid_argument);
+}
+
 TEST(CcaSsvep, CalibrationAdoptsTheEpochLength) {
   // The online loop may calibrate on windows of online.window: 0.5 s epochs give 100-sample
   // references, and decode() then wants 100 samples.

@@ -85,6 +85,20 @@ int main() {
     out.push_back({{"fs_hz", kFs}, {"channels", c.channels}, {"samples", samples}, {"harmonics", c.harmonics},
                    {"stimulus_hz", c.stimulus_hz}, {"harmonics_kept", kept}, {"windows", windows}});
   }
-  std::cout << json{{"cases", out}}.dump() << "\n";
+  // FBCCA (Chen et al. 2015): the decoder's sub-band filters and rho~ of some 1 s windows with
+  // five harmonics, through the decoder's own correlations().
+  const bcisim::decoders::CcaSsvepDecoder fbcca(bcisim::decoders::fbcca_options({}));
+  json filters = json::array();
+  for (const auto& sos : fbcca.sub_bands()) filters.push_back(bcisim::ml::matrix_to_json(sos));
+  json fb_windows = json::array();
+  for (const auto& [f, amplitude] : std::vector<std::pair<double, double>>{{0.0, 0.0}, {7.0, 0.5}, {10.0, 0.5}, {12.0, 0.5}, {12.0, 2.0}}) {
+    const Eigen::MatrixXd x = make_window(2, fbcca.window_samples(), kFs, f, amplitude, rng);
+    fb_windows.push_back({{"signal_hz", f}, {"x", bcisim::ml::matrix_to_json(x)}, {"rho_tilde", bcisim::ml::vector_to_json(fbcca.correlations(x))}});
+  }
+  const auto& o = fbcca.options();
+  json fb{{"fs_hz", o.fs_hz}, {"stimulus_hz", o.stimulus_hz}, {"harmonics", o.harmonics}, {"sub_band_low_hz", o.sub_band_low_hz},
+          {"sub_band_high_hz", o.sub_band_high_hz}, {"order", o.sub_band_order}, {"ripple_db", o.sub_band_ripple_db},
+          {"weight_a", o.weight_a}, {"weight_b", o.weight_b}, {"sos", filters}, {"windows", fb_windows}};
+  std::cout << json{{"cases", out}, {"fbcca", fb}}.dump() << "\n";
   return 0;
 }

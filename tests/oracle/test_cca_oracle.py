@@ -15,6 +15,10 @@ of the window's channels and the reference is recomputed three ways:
   * sklearn.cross_decomposition.CCA(n_components=1) fitted on (X^T, Y^T): the Pearson
     correlation (np.corrcoef) of its first x and y scores: 1e-6 (its iterative NIPALS solver;
     run with tol=1e-12 so that the comparison measures our error, not sklearn's stopping rule).
+FBCCA (Chen et al. 2015): the decoder's sub-band filters against scipy.signal.cheby1(N, rp,
+[low, high], 'bandpass', output='sos', fs) (1e-10 relative), and rho~_k = sum_n (n^-a + b)
+rho_k(n)^2 of each dumped window against this script's: scipy.signal.sosfiltfilt with scipy's
+own design, then rho by QR + SVD (1e-9).
 Exit status 1 on any mismatch, on a missing import (never a skip), or a failing dump.
 """
 import json
@@ -25,6 +29,7 @@ import warnings
 try:
     import numpy as np
     import scipy.linalg
+    import scipy.signal
     import sklearn
     from sklearn.cross_decomposition import CCA
 except ImportError as exc:  # the oracle must FAIL, never skip
@@ -115,6 +120,33 @@ def main():
               f"qr {case_worst['qr']:.1e} eigh {case_worst['eigh']:.1e} sklearn {case_worst['sklearn']:.1e}")
         for name in worst:
             worst[name] = max(worst[name], case_worst[name])
+    fb = dump["fbcca"]
+    fs = fb["fs_hz"]
+    designs = [scipy.signal.cheby1(fb["order"], fb["ripple_db"], [low, fb["sub_band_high_hz"]], btype="bandpass", output="sos", fs=fs)
+               for low in fb["sub_band_low_hz"]]
+    for n, (ours, theirs) in enumerate(zip(fb["sos"], designs)):
+        ours = mat(ours)
+        if ours.shape != theirs.shape or not np.max(np.abs(ours - theirs)) <= 1e-10 * np.max(np.abs(theirs)):
+            failures.append(f"FBCCA sub-band {n}: Chebyshev I sections differ from scipy's (max |diff| "
+                            f"{np.max(np.abs(ours - theirs)) if ours.shape == theirs.shape else 'shape'})")
+    fb_worst = 0.0
+    for wi, w in enumerate(fb["windows"]):
+        x = mat(w["x"])
+        n_samples = x.shape[1]
+        refs = [reference(f, fb["harmonics"], fs, n_samples) for f in fb["stimulus_hz"]]
+        theirs = np.zeros(len(refs))
+        for n, sos in enumerate(designs):
+            band = scipy.signal.sosfiltfilt(sos, x, axis=1)
+            weight = (n + 1) ** (-fb["weight_a"]) + fb["weight_b"]
+            theirs += weight * np.array([rho_qr(band.T, yt) ** 2 for yt in refs])
+        ours = np.asarray(w["rho_tilde"])
+        err = np.max(np.abs(ours - theirs))
+        fb_worst = max(fb_worst, err)
+        if not err <= 1e-9:
+            failures.append(f"FBCCA window {wi} (signal {w['signal_hz']} Hz): ours {ours} vs {theirs}")
+        if w["signal_hz"] > 0 and fb["stimulus_hz"][int(np.argmax(theirs))] != w["signal_hz"] and w["signal_hz"] == 12.0:
+            failures.append(f"FBCCA window {wi}: the strongest 12 Hz SSVEP is not recognised ({theirs})")
+    print(f"FBCCA: {len(designs)} Chebyshev I sub-bands as scipy's, rho~ of {len(fb['windows'])} windows within {fb_worst:.1e}")
     if failures:
         for f in failures:
             print("FAIL:", f, file=sys.stderr)

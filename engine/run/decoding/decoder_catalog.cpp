@@ -96,6 +96,13 @@ DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, scenario::rak
     cca.stimulus_hz = s.rakshit2020.calibration.ssvep_frequencies;
     cca.fs_hz = static_cast<double>(s.eeg.sampling_rate);
     plan.references.push_back({"CCA (3 harmonics) + LDA", factory<decoders::CcaSsvepDecoder>(cca)});
+    // Filter-bank CCA (Chen et al. 2015: five Chebyshev I sub-bands, Nh = 5, w(n) = n^-1.25 + 0.25)
+    // with the same LDA for the rest class: the strongest training-free SSVEP method bcisim has.
+    // Its 3-90 Hz band needs a sampling rate above 180 Hz (Rakshit's is 200 Hz).
+    if (cca.fs_hz > 180.0) {
+      plan.references.push_back({"FBCCA (5 sub-bands) + LDA", factory<decoders::CcaSsvepDecoder>(decoders::fbcca_options(cca))});
+      plan.strongest = plan.references.back();
+    }
   } else if (family == DecoderFamily::kMi) {
     plan.epochs = EpochFamily::kMi;
     plan.paper_ca_percent = 98.1;

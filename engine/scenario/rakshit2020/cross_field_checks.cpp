@@ -50,10 +50,11 @@ void check_cross_fields(const Tree& tree, const Scenario& s) {
     throw ScenarioError(origin_of_key(tree, "online.errp_source"), "online.errp_source",
                         "default, real or oracle (the ErrP decoder has no reference method)", "reference");
   }
-  for (const auto& [key, source] : {std::pair<const char*, DecoderSource>{"online.ssvep_source", r.online.ssvep_source},
-                                    {"online.p300_source", r.online.p300_source}, {"online.errp_source", r.online.errp_source}}) {
+  for (const auto& [key, source] : {std::pair<const char*, DecoderSource>{"online.p300_source", r.online.p300_source},
+                                    {"online.errp_source", r.online.errp_source}}) {
     if (source == DecoderSource::kStrongest) {
-      throw ScenarioError(origin_of_key(tree, key), key, "default, real, oracle or reference (only MI has a strongest method yet)", "strongest");
+      throw ScenarioError(origin_of_key(tree, key), key, "default, real, oracle or reference (only SSVEP and MI have a strongest method yet)",
+                          "strongest");
     }
   }
 }

@@ -135,7 +135,8 @@ void visit_fields(V& v, EvaluationConfig& c) {
   v.boolean("compare_classifiers", c.compare_classifiers, {.doc = "Tables XIV-XVI: five classifiers per decoder, ranked per subject; Friedman test (Table VIII)"});
   v.boolean("compare_csp", c.compare_csp, {.doc = "Table IV: CSP + RBF-SVM, FBCSP + LDA, MPCSP + RBF-SVM"});
   v.boolean("compare_reference", c.compare_reference,
-            {.doc = "Also field-standard methods on the same epochs (not the paper's): CCA + LDA (SSVEP), CSP + LDA on 1 s, the "
+            {.doc = "Also field-standard methods on the same epochs (not the paper's): CCA + LDA and filter-bank CCA + LDA (SSVEP), "
+                    "CSP + LDA on 1 s, the "
                     "Riemannian MDM and tangent space + LR (MI), ERP waveform + shrinkage LDA (P300); they gauge how hard the simulated "
                     "signal is"});
 }
