@@ -46,18 +46,18 @@ TEST(CrossField, TheErrpHasNoReferenceDecoder) {
   EXPECT_EQ(rakshit2020::decoder_source(load_scenario(ok).rakshit2020.online, rakshit2020::DecoderFamily::kP300), rakshit2020::DecoderSource::kReference);
 }
 
-TEST(CrossField, OnlySsvepAndMiHaveAStrongestDecoder) {
+TEST(CrossField, TheErrpHasNoStrongestDecoder) {
   ScratchDir dir;
-  const auto file = dir.write("s.yaml", "name: t\nexperiment: rakshit2020/closed_loop\nonline:\n  p300_source: strongest\n");
+  const auto file = dir.write("s.yaml", "name: t\nexperiment: rakshit2020/closed_loop\nonline:\n  errp_source: strongest\n");
   EXPECT_EQ(error_of([&] { load_scenario(file); }),
-            file.string() + ":4:16: online.p300_source: expected default, real, oracle or reference (only SSVEP and MI have a strongest method yet), got strongest");
-  // online.source: strongest is fine: SSVEP and MI get their strongest methods, the P300 its
-  // reference, the ErrP its real decoder.
+            file.string() + ":4:16: online.errp_source: expected default, real or oracle (the ErrP decoder has no strongest method), got strongest");
+  // online.source: strongest is fine: SSVEP, MI and P300 get their strongest methods, the ErrP its
+  // real decoder.
   const auto ok = dir.write("ok.yaml", "name: t\nexperiment: rakshit2020/closed_loop\nonline:\n  source: strongest\n");
   const auto online = load_scenario(ok).rakshit2020.online;
   EXPECT_EQ(rakshit2020::decoder_source(online, rakshit2020::DecoderFamily::kMi), rakshit2020::DecoderSource::kStrongest);
   EXPECT_EQ(rakshit2020::decoder_source(online, rakshit2020::DecoderFamily::kSsvep), rakshit2020::DecoderSource::kStrongest);
-  EXPECT_EQ(rakshit2020::decoder_source(online, rakshit2020::DecoderFamily::kP300), rakshit2020::DecoderSource::kReference);
+  EXPECT_EQ(rakshit2020::decoder_source(online, rakshit2020::DecoderFamily::kP300), rakshit2020::DecoderSource::kStrongest);
   EXPECT_EQ(rakshit2020::decoder_source(online, rakshit2020::DecoderFamily::kErrp), rakshit2020::DecoderSource::kReal);
 }
 

@@ -1,5 +1,6 @@
 #include "engine/run/decoding/decoder_catalog.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "models/decoders/cca_ssvep_decoder.hpp"
@@ -8,6 +9,7 @@
 #include "models/decoders/rakshit2020/p300_decoder.hpp"
 #include "models/decoders/rakshit2020/ssvep_decoder.hpp"
 #include "models/decoders/riemannian_decoder.hpp"
+#include "models/decoders/xdawn_erp_decoder.hpp"
 
 namespace bcisim::run {
 namespace {
@@ -167,6 +169,20 @@ DecoderFamilyPlan decoder_family_plan(const scenario::Scenario& s, scenario::rak
       o.use_pso = false;
       o.classifier = "lda_shrinkage";
       plan.references.push_back({"ERP waveform + shrinkage LDA", factory<decoders::P300Decoder>(o)});
+    }
+    // Reference: xDAWN (Rivet et al. 2009) on the nine electrodes, then the same 50 ms block means
+    // and shrinkage LDA: the field's standard single-trial P300 pipeline, and the family's
+    // strongest method in bcisim. Only when the nine electrodes are recorded.
+    {
+      decoders::XdawnErpDecoderOptions o;
+      o.fs_hz = base.fs_hz;
+      o.window_s = base.window_s;
+      o.processing_time_s = base.processing_time_s;
+      const auto recorded = [&](const std::string& c) { return std::find(s.eeg.channels.begin(), s.eeg.channels.end(), c) != s.eeg.channels.end(); };
+      if (std::all_of(o.channels.begin(), o.channels.end(), recorded)) {
+        plan.references.push_back({"xDAWN + shrinkage LDA", factory<decoders::XdawnErpDecoder>(o)});
+        plan.strongest = plan.references.back();
+      }
     }
   } else if (family == DecoderFamily::kErrp) {
     // The MI+ErrP baseline's decoder (their ref. [14]); calibrated on the crossing slides like the

@@ -120,10 +120,12 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
     // online.<family>_source: reference swaps the paper's pipeline for the family's reference
     // method, strongest for its strongest method (each its own cache entry).
     const auto source = scenario::rakshit2020::decoder_source(sc.rakshit2020.online, family);
-    const bool reference = source == scenario::rakshit2020::DecoderSource::kReference;
-    const bool strongest = source == scenario::rakshit2020::DecoderSource::kStrongest;
+    // A family whose strongest method cannot run on this montage (xDAWN needs its nine
+    // electrodes) uses its reference instead (closed_loop_config.hpp, kStrongest).
+    const bool strongest = source == scenario::rakshit2020::DecoderSource::kStrongest && static_cast<bool>(plan.strongest.make);
+    const bool reference =
+        source == scenario::rakshit2020::DecoderSource::kReference || (source == scenario::rakshit2020::DecoderSource::kStrongest && !strongest);
     if (reference && plan.references.empty()) throw std::logic_error("no reference decoder for " + name);
-    if (strongest && !plan.strongest.make) throw std::logic_error("no strongest decoder for " + name);
     const DecoderFactory& make = reference ? plan.references.front().make : strongest ? plan.strongest.make : plan.configured;
     const std::string model = reference ? name + "-reference" : strongest ? name + "-strongest" : name;
     std::unique_ptr<decoders::Decoder> decoder = make();

@@ -169,15 +169,15 @@ inline constexpr std::array<EnumChoice<DecoderSource>, 4> kDecoderSourceChoices{
      "paper's), calibrated the same way (no ErrP reference: errp falls back to real)"},
     {DecoderSource::kStrongest, "strongest",
      "the strongest published method bcisim has for the family, calibrated the same way: SSVEP, filter-bank CCA + LDA (Chen et al. "
-     "2015); MI, the Riemannian tangent space + logistic regression (Barachant et al. 2013); the P300 has none yet and falls back to "
-     "its reference, the ErrP to its real decoder"},
+     "2015); MI, the Riemannian tangent space + logistic regression (Barachant et al. 2013); P300, xDAWN + shrinkage LDA (Rivet et al. "
+     "2009; its reference when the nine electrodes are not all recorded); the ErrP keeps its real decoder"},
 }};
 inline constexpr std::array<EnumChoice<DecoderSource>, 5> kDecoderOverrideChoices{{
     {DecoderSource::kDefault, "default", "online.source"},
     {DecoderSource::kReal, "real", "the paper's decoder"},
     {DecoderSource::kOracle, "oracle", "its oracle twin"},
     {DecoderSource::kReference, "reference", "the reference method"},
-    {DecoderSource::kStrongest, "strongest", "the strongest method bcisim has (SSVEP and MI; refused for the P300 and the ErrP)"},
+    {DecoderSource::kStrongest, "strongest", "the strongest method bcisim has (SSVEP, MI, P300; refused for the ErrP)"},
 }};
 constexpr std::string_view to_string(DecoderSource s) {
   for (const auto& c : kDecoderOverrideChoices)
@@ -249,9 +249,8 @@ void visit_fields(V& v, OnlineConfig& c) {
 
 // The source (real, oracle, reference or strongest; never kDefault) of one decoder family. The
 // ErrP has no reference method: reference (or strongest) by default (online.source) means its real
-// decoder; asking for it explicitly (errp_source: reference) is refused at load. Only SSVEP and MI
-// have a strongest method yet: strongest by default means the reference for the P300, and asking
-// for it explicitly (p300_source / errp_source: strongest) is refused at load.
+// decoder; asking for it explicitly (errp_source: reference) is refused at load, and so is
+// errp_source: strongest (strongest by default means its real decoder).
 inline DecoderSource decoder_source(const OnlineConfig& c, DecoderFamily family) {
   const DecoderSource o = family == DecoderFamily::kSsvep ? c.ssvep_source
                           : family == DecoderFamily::kMi  ? c.mi_source
@@ -259,7 +258,6 @@ inline DecoderSource decoder_source(const OnlineConfig& c, DecoderFamily family)
                                                            : c.errp_source;
   const DecoderSource source = o == DecoderSource::kDefault ? c.source : o;
   if (family == DecoderFamily::kErrp && (source == DecoderSource::kReference || source == DecoderSource::kStrongest)) return DecoderSource::kReal;
-  if (source == DecoderSource::kStrongest && family == DecoderFamily::kP300) return DecoderSource::kReference;
   return source;
 }
 

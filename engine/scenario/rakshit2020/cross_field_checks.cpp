@@ -50,12 +50,9 @@ void check_cross_fields(const Tree& tree, const Scenario& s) {
     throw ScenarioError(origin_of_key(tree, "online.errp_source"), "online.errp_source",
                         "default, real or oracle (the ErrP decoder has no reference method)", "reference");
   }
-  for (const auto& [key, source] : {std::pair<const char*, DecoderSource>{"online.p300_source", r.online.p300_source},
-                                    {"online.errp_source", r.online.errp_source}}) {
-    if (source == DecoderSource::kStrongest) {
-      throw ScenarioError(origin_of_key(tree, key), key, "default, real, oracle or reference (only SSVEP and MI have a strongest method yet)",
-                          "strongest");
-    }
+  if (r.online.errp_source == DecoderSource::kStrongest) {
+    throw ScenarioError(origin_of_key(tree, "online.errp_source"), "online.errp_source",
+                        "default, real or oracle (the ErrP decoder has no strongest method)", "strongest");
   }
 }
 

@@ -137,7 +137,8 @@ void visit_fields(V& v, EvaluationConfig& c) {
   v.boolean("compare_reference", c.compare_reference,
             {.doc = "Also field-standard methods on the same epochs (not the paper's): CCA + LDA and filter-bank CCA + LDA (SSVEP), "
                     "CSP + LDA on 1 s, the "
-                    "Riemannian MDM and tangent space + LR (MI), ERP waveform + shrinkage LDA (P300); they gauge how hard the simulated "
+                    "Riemannian MDM and tangent space + LR (MI), ERP waveform + shrinkage LDA and xDAWN + shrinkage LDA (P300); they gauge "
+                    "how hard the simulated "
                     "signal is"});
 }
 
