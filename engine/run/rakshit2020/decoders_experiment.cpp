@@ -80,6 +80,13 @@ std::vector<FamilyTotals> plan_families(const scenario::Scenario& sc) {
   return families;
 }
 
+// Whether two decoders see the same preprocessed signal.
+bool same_preprocessing(const decoders::PreprocessSpec& a, const decoders::PreprocessSpec& b) {
+  return a.common_average_reference == b.common_average_reference && a.band.type == b.band.type && a.band.f1_hz == b.band.f1_hz &&
+         a.band.f2_hz == b.band.f2_hz && a.order_n == b.order_n && a.passband_ripple_db == b.passband_ripple_db &&
+         a.stopband_attenuation_db == b.stopband_attenuation_db && a.channels == b.channels;
+}
+
 // Every evaluation of one family on one subject's calibration recording (Tables V, IV, XIV-XVI
 // and the reference methods), each on its own random stream.
 void evaluate_subject(const scenario::Scenario& sc, const CalibrationRecording& rec, std::uint64_t subject, Eigen::Index si,
@@ -138,7 +145,15 @@ void evaluate_subject(const scenario::Scenario& sc, const CalibrationRecording& 
     ordered_json refs;
     for (std::size_t r = 0; r < t.plan.references.size(); ++r) {
       auto rrng = stream("reference/" + t.plan.references[r].name);
-      const EvaluationResult res = evaluate_by_instances(t.plan.references[r].make, epochs, instances, repetitions, rrng);
+      // A reference with its own preprocessing (FBCCA's 3-90 Hz band, xDAWN's nine electrodes)
+      // gets the session preprocessed and cut for it, as it would be online.
+      const decoders::PreprocessSpec spec = t.plan.references[r].make()->preprocess();
+      std::vector<decoders::Epoch> own;
+      if (!same_preprocessing(spec, decoder->preprocess())) {
+        own = calibration_epochs(rec.session, decoders::preprocess_offline(spec, rec.data, rec.channels, rec.fs_hz), rec.fs_hz,
+                                 sc.rakshit2020.calibration.ssvep_frequencies, t.plan.epochs);
+      }
+      const EvaluationResult res = evaluate_by_instances(t.plan.references[r].make, own.empty() ? epochs : own, instances, repetitions, rrng);
       csv.add(subject, t.plan.key, "reference:" + t.plan.references[r].name, res);
       t.reference_ca[r].push_back(res.ca_percent);
       t.reference_kappa[r].push_back(res.kappa);
