@@ -56,28 +56,38 @@ TEST(DecodersExperiment, ClassifierComparisonGivesRanksAndFriedman) {
 }
 
 TEST(DecodersExperiment, ReferenceMethodsAreEvaluatedOnTheSameEpochs) {
-  // One field-standard method per family, in metrics.json (mean and per subject), trials.csv and
-  // the printed table, beside the paper pipeline's CA.
+  // The field-standard methods of each family, in metrics.json (mean and per subject), trials.csv
+  // and the printed table, beside the paper pipeline's CA: SSVEP CCA and FBCCA, MI CSP + LDA,
+  // MDM and the tangent space, P300 the ERP waveform and xDAWN (the nine electrodes are recorded).
   const auto out = run::execute(run::rakshit2020_experiments(), small({"evaluation.compare_reference=true"}));
-  const std::pair<const char*, const char*> expected[] = {
-      {"ssvep", "CCA (3 harmonics) + LDA"}, {"mi", "CSP + LDA, whole window"}, {"p300", "ERP waveform + shrinkage LDA"}};
-  for (const auto& [key, method] : expected) {
+  const std::pair<const char*, std::vector<const char*>> expected[] = {
+      {"ssvep", {"CCA (3 harmonics) + LDA", "FBCCA (5 sub-bands) + LDA"}},
+      {"mi", {"CSP + LDA, whole window", "Riemannian MDM", "Tangent space + LR"}},
+      {"p300", {"ERP waveform + shrinkage LDA", "xDAWN + shrinkage LDA"}}};
+  std::size_t methods = 0;
+  for (const auto& [key, names] : expected) {
     const auto& refs = out.metrics[key]["reference"];
-    ASSERT_EQ(refs.size(), 1u) << key;
-    EXPECT_EQ(refs[0]["method"].get<std::string>(), method);
-    for (const char* m : {"ca", "kappa", "tpr", "fpr", "ca_sd_over_subjects"}) EXPECT_TRUE(refs[0].contains(m)) << key << "." << m;
-    EXPECT_GE(refs[0]["ca"].get<double>(), 0.0);
-    EXPECT_LE(refs[0]["ca"].get<double>(), 100.0);
-    const auto& per_subject = out.metrics[key]["per_subject"];
-    ASSERT_EQ(per_subject.size(), 2u);
-    EXPECT_TRUE(per_subject[1]["reference"].contains(method)) << key;
-    // The evaluation's name is one CSV field, quoted when it holds a comma (the MI reference's does).
-    EXPECT_NE(out.trials_csv.find(std::string(key) + "," + run::csv_field(std::string("reference:") + method) + ","), std::string::npos) << key;
-    EXPECT_NE(out.summary.find(method), std::string::npos) << key;
+    ASSERT_EQ(refs.size(), names.size()) << key;
+    for (std::size_t r = 0; r < names.size(); ++r) {
+      const std::string method = names[r];
+      ++methods;
+      EXPECT_EQ(refs[r]["method"].get<std::string>(), method);
+      for (const char* m : {"ca", "kappa", "tpr", "fpr", "ca_sd_over_subjects"}) EXPECT_TRUE(refs[r].contains(m)) << key << "." << m;
+      EXPECT_GE(refs[r]["ca"].get<double>(), 0.0);
+      EXPECT_LE(refs[r]["ca"].get<double>(), 100.0);
+      const auto& per_subject = out.metrics[key]["per_subject"];
+      ASSERT_EQ(per_subject.size(), 2u);
+      EXPECT_TRUE(per_subject[1]["reference"].contains(method)) << key << ": " << method;
+      // The evaluation's name is one CSV field, quoted when it holds a comma (the MI reference's does).
+      EXPECT_NE(out.trials_csv.find(std::string(key) + "," + run::csv_field(std::string("reference:") + method) + ","), std::string::npos)
+          << key << ": " << method;
+      EXPECT_NE(out.summary.find(method), std::string::npos) << key << ": " << method;
+    }
   }
-  // 3 families x 2 subjects x (paper pipeline + reference) rows, each with the header's fields.
-  EXPECT_EQ(std::count(out.trials_csv.begin(), out.trials_csv.end(), '\n'), 1 + 3 * 2 * 2);
+  // 2 subjects x (3 paper pipelines + every reference) rows, each with the header's fields.
+  EXPECT_EQ(methods, 7u);
+  EXPECT_EQ(std::count(out.trials_csv.begin(), out.trials_csv.end(), '\n'), static_cast<std::ptrdiff_t>(1 + 2 * (3 + methods)));
   const run::CsvTable table = run::parse_csv(out.trials_csv, "trials.csv");
-  EXPECT_EQ(table.rows.size(), 3u * 2u * 2u);
+  EXPECT_EQ(table.rows.size(), 2u * (3u + methods));
   EXPECT_NE(out.summary.find("NOT the paper's"), std::string::npos);
 }
