@@ -7,9 +7,7 @@ bcisim_library(bcisim_ml
   classifier.cpp
   json_matrix.cpp
   standard_scaler.cpp
-  liblinear_fit.cpp
-  linear_svm.cpp
-  logistic_regression.cpp
+  liblinear_classifier.cpp
   spd_geometry.cpp
   svc.cpp
   lda.cpp

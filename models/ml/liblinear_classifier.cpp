@@ -1,10 +1,12 @@
-#include "models/ml/liblinear_fit.hpp"
+#include "models/ml/liblinear_classifier.hpp"
 
 #include <linear.h>
 
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "models/ml/json_matrix.hpp"
 
 namespace bcisim::ml {
 namespace {
@@ -49,35 +51,35 @@ struct LiblinearProblem {
 
 }  // namespace
 
-void fit_liblinear(const Eigen::MatrixXd& x, const std::vector<int>& class_index, int n_classes, LiblinearLoss loss, double c,
-                   double tolerance, bool fit_intercept, Eigen::MatrixXd& weights, Eigen::VectorXd& intercepts) {
-  const int k = n_classes;
+void LiblinearClassifier::fit_encoded(const Eigen::MatrixXd& x, const std::vector<int>& class_index) {
+  const int k = n_classes();
   const int d = static_cast<int>(x.cols());
+  const bool fit_intercept = params_.fit_intercept;
   std::vector<double> labels(class_index.begin(), class_index.end());
   LiblinearProblem p(x, labels, fit_intercept);
 
   parameter param{};
-  param.solver_type = loss == LiblinearLoss::kLogistic ? L2R_LR : L2R_L2LOSS_SVC;
-  param.eps = tolerance;
-  param.C = c;
+  param.solver_type = loss_ == LiblinearLoss::kLogistic ? L2R_LR : L2R_L2LOSS_SVC;
+  param.eps = params_.tolerance;
+  param.C = params_.c;
   param.nr_weight = 0;
   param.weight_label = nullptr;
   param.weight = nullptr;
   param.p = 0.1;
   param.init_sol = nullptr;
   if (const char* err = check_parameter(&p.prob, &param)) {
-    throw std::invalid_argument(std::string("liblinear: ") + err);
+    throw std::invalid_argument(name() + ": liblinear: " + err);
   }
   set_print_string_function(&quiet);
   const LiblinearModel m(train(&p.prob, &param));
-  if (!m) throw std::runtime_error("liblinear train() failed");
+  if (!m) throw std::runtime_error(name() + ": liblinear train() failed");
 
   // liblinear orders classes by first appearance; map its columns back to our class indices.
   // Weight layout: w[feature * nr_w + column], nr_w = 1 for two classes (positive = label[0]).
   const int nr_w = (m->nr_class == 2) ? 1 : m->nr_class;
   const int n_rows = (k == 2) ? 1 : k;
-  weights = Eigen::MatrixXd::Zero(n_rows, d);
-  intercepts = Eigen::VectorXd::Zero(n_rows);
+  weights_ = Eigen::MatrixXd::Zero(n_rows, d);
+  intercepts_ = Eigen::VectorXd::Zero(n_rows);
   for (int col = 0; col < nr_w; ++col) {
     int row = 0;
     double sign = 1.0;
@@ -86,8 +88,37 @@ void fit_liblinear(const Eigen::MatrixXd& x, const std::vector<int>& class_index
     } else {
       row = m->label[col];
     }
-    for (int f = 0; f < d; ++f) weights(row, f) = sign * m->w[f * nr_w + col];
-    if (fit_intercept) intercepts(row) = sign * m->w[d * nr_w + col] * m->bias;
+    for (int f = 0; f < d; ++f) weights_(row, f) = sign * m->w[f * nr_w + col];
+    if (fit_intercept) intercepts_(row) = sign * m->w[d * nr_w + col] * m->bias;
+  }
+}
+
+Eigen::MatrixXd LiblinearClassifier::decision_encoded(const Eigen::MatrixXd& x) const {
+  Eigen::MatrixXd scores = x * weights_.transpose();
+  scores.rowwise() += intercepts_.transpose();
+  return scores;
+}
+
+nlohmann::json LiblinearClassifier::params_json() const {
+  return {{"c", params_.c}, {"tolerance", params_.tolerance}, {"fit_intercept", params_.fit_intercept}};
+}
+
+void LiblinearClassifier::load_params_json(const nlohmann::json& j) {
+  params_.c = j.at("c").get<double>();
+  params_.tolerance = j.at("tolerance").get<double>();
+  params_.fit_intercept = j.at("fit_intercept").get<bool>();
+}
+
+nlohmann::json LiblinearClassifier::model_json() const {
+  return {{"weights", matrix_to_json(weights_)}, {"intercepts", vector_to_json(intercepts_)}};
+}
+
+void LiblinearClassifier::load_model_json(const nlohmann::json& j) {
+  weights_ = matrix_from_json(j.at("weights"));
+  intercepts_ = vector_from_json(j.at("intercepts"));
+  const Eigen::Index rows = n_classes() == 2 ? 1 : n_classes();
+  if (weights_.rows() != rows || weights_.cols() != n_features() || intercepts_.size() != rows) {
+    throw std::invalid_argument(name() + ": saved weights do not fit classes/n_features");
   }
 }
 
