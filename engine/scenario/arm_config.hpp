@@ -19,6 +19,7 @@ struct ArmConfig {
   double gear_ratio = 160.0;                      // REFERENCE.md: Jaco transmission ratio
   double efficiency = 0.9;
   bool gravity_compensation = true;
+  bool step_only_what_moves = true;
   std::vector<double> home_deg{};                 // empty: the URDF's home pose
   bool operator==(const ArmConfig&) const = default;
 };
@@ -35,6 +36,10 @@ void visit_fields(V& v, ArmConfig& c) {
   v.boolean("gravity_compensation", c.gravity_compensation,
             {.doc = "The drive adds the holding voltage of the pose's gravity torque to the commanded voltage "
                     "(the robot's low-level drive holds the arm; the BCI commands motion on top)"});
+  v.boolean("step_only_what_moves", c.step_only_what_moves,
+            {.doc = "Weld the held and braked joints in the ODE arm and skip the steps of an arm locked at rest "
+                    "(models/arm/geared_ode_arm.hpp, point 6): the same motion to first order in the communication step, "
+                    "several times cheaper; false steps the full articulated arm with every joint a servo"});
   v.number_list("home", c.home_deg,
                 {.unit = "deg", .min = -360, .max = 360, .max_size = 6,
                  .doc = "Start pose of the six joints (empty: the URDF's home pose)"});

@@ -57,6 +57,11 @@ struct ArmOptions {
   // the world. Empty for the Jaco and the Caremeal; paper 3's arm levels its phi joint
   // (bhattacharyya_2dof.hpp). URDF cannot express the closed chain, so the options carry it.
   std::vector<std::string> leveled_joints;
+  // ODE kinds only: weld the held and braked joints in the ODE arm and skip the steps of an arm
+  // locked at rest (geared_ode_arm.hpp, point 6). The same motion to round-off, several times
+  // cheaper; false steps the full articulated arm with every joint a servo at every step (the
+  // reference the tests compare it with).
+  bool step_only_what_moves = true;
   plant::SolverOptions solver;           // CVODE settings of the motors
   RobotLoadOptions robot_load;           // density for links whose mass comes from geometry
 };

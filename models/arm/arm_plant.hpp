@@ -14,13 +14,16 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "models/plant/dc_motor.hpp"
 #include "models/plant/step_result.hpp"
+#include "models/plant/voltage_profile.hpp"
 
 namespace bcisim::arm {
 
 using plant::StepResult;
+using plant::VoltageProfile;
 
 // Energies since the start, J, summed over the driven joints. The books:
 //   electrical_input = motor_stored_change + motor_resistive_loss + motor_viscous_loss
@@ -81,16 +84,28 @@ class ArmPlant {
   virtual double joint_gear_ratio(std::size_t i) const = 0;
 
   // Advances to t_end_s (s; computed by the caller from integer nanoseconds) with one armature
-  // voltage per driven joint (V) held over the interval. Intervals longer than the
-  // communication step h are split into equal internal steps of at most h. t_end_s == time_s()
-  // is a no-op; t_end_s < time_s(), a wrong number of voltages or a non-finite one fail.
-  virtual StepResult advance_to(double t_end_s, std::span<const double> voltages_v) = 0;
+  // voltage per driven joint, a known function of time over the interval (plant::VoltageProfile:
+  // a constant, held, or eq. (11)'s exponential). A joint whose profile equals its previous
+  // step's goes on smoothly (its motor's solver keeps its history); a different profile is a jump
+  // at time_s() (a restart). Intervals longer than the communication step h are split into equal
+  // internal steps of at most h. t_end_s == time_s() is a no-op; t_end_s < time_s(), a wrong
+  // number of voltages or a non-finite one fail.
+  virtual StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages) = 0;
+  // Constant voltages (V) held over the interval (a zero-order hold).
+  StepResult advance_to(double t_end_s, std::span<const double> voltages_v) {
+    constant_voltages_.resize(voltages_v.size());
+    for (std::size_t i = 0; i < voltages_v.size(); ++i) constant_voltages_[i] = VoltageProfile::constant(voltages_v[i]);
+    return advance_to(t_end_s, std::span<const VoltageProfile>(constant_voltages_));
+  }
   virtual double time_s() const = 0;
 
   // Link side of driven joint i: angle (rad, the URDF's convention) and speed (rad/s).
   virtual double link_angle_rad(std::size_t i) const = 0;
   virtual double link_speed_rad_s(std::size_t i) const = 0;
   virtual plant::DcMotorState motor_state(std::size_t i) const = 0;
+  // CVODE's counters of joint i's motor since the start (benchmarks report steps per simulated
+  // second; bench_closed_loop).
+  virtual plant::DcMotorSolverStats motor_solver_stats(std::size_t i) const = 0;
 
   // Torque, link side (N·m), that holds the current pose against gravity at joint i; 0 without
   // an arm. The gravity-compensation voltage is derived from it (GearedOdeArm).
@@ -109,6 +124,9 @@ class ArmPlant {
 
   virtual bool failed() const = 0;
   virtual const std::string& failure_reason() const = 0;   // empty unless failed()
+
+ private:
+  std::vector<VoltageProfile> constant_voltages_;   // advance_to(t, volts)'s profiles, reused
 };
 
 }  // namespace bcisim::arm

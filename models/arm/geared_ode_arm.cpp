@@ -21,6 +21,11 @@ constexpr double kMaxDriveTorqueNm = 1e4;
 // Largest admitted bound on I / (N² η J_m): the load error of the explicit coupling is
 // multiplied by about this ratio each step (geared_ode_arm.hpp, point 3).
 constexpr double kMaxCouplingRatio = 0.5;
+// Joint rate below which a locked arm (every driven joint braked, the others held) counts as at
+// rest and is no longer stepped, rad/s. The servos put a locked joint back on its target within
+// a step or two (ode_articulated_arm.hpp); a residual rate of 1e-6 rad/s would move a joint by
+// 1e-9 rad per 1 ms step, which the servo corrects on the next step anyway.
+constexpr double kRestRateRadS = 1e-6;
 
 std::string number(double v) { return kernel::format_double("%.9g", v); }
 
@@ -71,11 +76,20 @@ OrError<std::unique_ptr<GearedOdeArm>> GearedOdeArm::create(const ArmOptions& op
   OdeArticulatedArm::Options ode_options;
   ode_options.gravity_m_s2 = options.gravity_m_s2;
   ode_options.leveled_joints = options.leveled_joints;
+  // The joints that are not driven are held at their initial angles: welded from the start
+  // (point 6), unless leveled joints forbid locks.
+  if (options.leveled_joints.empty() && options.step_only_what_moves) {
+    for (const JointDescription& jd : r.joints)
+      if (jd.moves() && std::find(options.driven_joints.begin(), options.driven_joints.end(), jd.name) == options.driven_joints.end())
+        ode_options.locked_joints.push_back(jd.name);
+  }
   auto ode = OdeArticulatedArm::build(r, q0, ode_options);
   if (!ode) return Result::failure(ode.error);
 
   std::unique_ptr<GearedOdeArm> arm(new GearedOdeArm());
   GearedOdeArm& a = *arm;
+  a.ode_options_ = ode_options;
+  a.step_only_what_moves_ = options.step_only_what_moves && options.leveled_joints.empty();
   a.gear_ = gear;
   a.gravity_compensation_ = options.gravity_compensation;
   a.h_s_ = options.communication_step_s;
@@ -126,6 +140,7 @@ OrError<std::unique_ptr<GearedOdeArm>> GearedOdeArm::create(const ArmOptions& op
                                jd.velocity_limit_rad_s,
                                jd.effort_limit_n_m,
                                ratio,
+                               {},
                                {}});
     if (a.driven_.back().drive.failed())
       return Result::failure("arm: motor of " + name + ": " +
@@ -143,28 +158,48 @@ StepResult GearedOdeArm::fail(std::string why) {
   return StepResult::failure(failure_reason_, t_s_);
 }
 
-StepResult GearedOdeArm::advance_to(double t_end_s, std::span<const double> voltages_v) {
+StepResult GearedOdeArm::advance_to(double t_end_s, std::span<const VoltageProfile> voltages) {
   if (failed_) return StepResult::failure(failure_reason_, t_s_);
-  if (auto why = check_advance_inputs(t_s_, t_end_s, voltages_v, driven_.size()))
-    return fail(*why);
+  if (auto why = check_advance_inputs(t_s_, t_end_s, voltages, driven_.size())) return fail(*why);
   if (t_end_s == t_s_) return StepResult::success(t_s_);
-  if (auto why = for_each_internal_step(t_s_, t_end_s, h_s_, [&](double t_a, double t_b) { return step(t_a, t_b, voltages_v); })) {
+  if (auto why = for_each_internal_step(t_s_, t_end_s, h_s_, [&](double t_a, double t_b) { return step(t_a, t_b, voltages); })) {
     return fail(*why);
   }
   return StepResult::success(t_s_);
 }
 
-std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s,
-                                              std::span<const double> voltages_v) {
+bool GearedOdeArm::all_braked() const {
+  return std::all_of(driven_.begin(), driven_.end(), [](const Driven& d) { return d.drive.braked(); });
+}
+
+bool GearedOdeArm::moving_joints_at_rest() const {
+  return std::all_of(moving_joints_.begin(), moving_joints_.end(),
+                     [this](std::size_t j) { return std::abs(ode_->rate_rad_s(j)) <= kRestRateRadS; });
+}
+
+std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s, std::span<const VoltageProfile> voltages) {
+  // Not stepping what does not move: with every driven joint braked (the others are held) and
+  // the arm come to rest, every servo target is constant and the bodies stay where they are, so
+  // the step would change nothing but round-off; the time just passes. Releasing a brake
+  // resumes the stepping from this state.
+  if (relock_pending_) {
+    relock_pending_ = false;
+    if (auto why = relock()) return *why + " at t = " + format_seconds(t_a_s);
+  }
+  if (locked_at_rest_) return std::nullopt;
   const double h = t_b_s - t_a_s;
   // 1. Motors over [t_a, t_b] with the voltage and the reflected load of the last step held.
   for (std::size_t i = 0; i < driven_.size(); ++i) {
     Driven& d = driven_[i];
     if (d.drive.braked()) continue;
     const double link_speed = d.drive.state().speed_rad_s / d.gear.ratio;
-    const PowerFlow flow = power_flow(d.link_torque_n_m, link_speed);
-    const double load = motor_load_torque_n_m(d.gear, d.link_torque_n_m, flow);
-    double volts = voltages_v[i];
+    const double factor = reflection_factor(d.gear, d.link_torque_n_m, link_speed);
+    const double load = motor_load_torque_n_m(d.gear, d.link_torque_n_m, factor);
+    // The caller's voltage: a constant is added to the compensation voltage and ramped with it
+    // (the same constant at both ends); a function of time goes to the motor as the function.
+    const VoltageProfile& command = voltages[i];
+    double volts = command.is_constant() ? command.amplitude_v : 0.0;
+    const VoltageProfile extra = command.is_constant() ? VoltageProfile{} : command;
     if (gravity_compensation_)
       volts += holding_voltage_v(d.drive.params(), d.gear, ode_->holding_torque_n_m(d.joint));
     const double work_before = d.drive.load_work_j();
@@ -172,13 +207,13 @@ std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s,
     // at every step: they are held to first order (a ramp from the previous step's values), so
     // the motor's BDF history survives the step; a change of the caller's voltage is a real
     // jump and is held to zero order (CVODE restarts there). See plant::DcMotor::advance_to_ramped.
-    const bool ramp = d.ramp_ready && voltages_v[i] == d.last_command_v;
-    const StepResult r = ramp ? d.drive.advance_to_ramped(t_b_s, volts, load) : d.drive.advance_to(t_b_s, volts, load);
-    d.last_command_v = voltages_v[i];
+    const bool ramp = d.ramp_ready && command == d.last_command;
+    const StepResult r = ramp ? d.drive.advance_to_ramped(t_b_s, volts, load, extra) : d.drive.advance_to(t_b_s, volts, load, extra);
+    d.last_command = command;
     d.ramp_ready = true;
     if (!r) return "driven joint " + d.name + ": motor: " + r.reason;
     const double motor_work = d.drive.load_work_j() - work_before;
-    const double link_work = link_side_work_j(d.gear, motor_work, flow);
+    const double link_work = link_side_work_j(motor_work, factor);
     gear_loss_j_ += motor_work - link_work;
     gear_output_work_j_ += link_work;
     // 2. The rigid gear: the link follows the motor.
@@ -198,13 +233,15 @@ std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s,
     (driving ? drive_work_j_ : hold_work_j_) += work;
   }
   arm_kinetic_j_ = ode_->kinetic_energy_j();
-  arm_potential_j_ = ode_->potential_energy_j();
+  arm_potential_j_ = ode_->potential_energy_j() + potential_offset_j_;
+  at_rest_ = moving_joints_at_rest();
+  locked_at_rest_ = step_only_what_moves_ && at_rest_ && all_braked();
 
   for (std::size_t i = 0; i < driven_.size(); ++i) {
     Driven& d = driven_[i];
-    // 3. This step's joint torque is the next step's load (also for a braked joint: on release
-    // the motor takes over the torque the brake was holding).
-    d.link_torque_n_m = ode_->drive_torque_n_m(d.joint);
+    // 3. This step's joint torque is the next step's load. A braked joint's is read when it is
+    // released (set_braked): the motor takes over the torque the brake was holding.
+    if (!d.drive.braked()) d.link_torque_n_m = ode_->drive_torque_n_m(d.joint);
     const double speed = link_speed_rad_s(i);
     note_speed(d.report, speed, d.speed_limit_rad_s);
     note_torque(d.report, d.link_torque_n_m, d.effort_limit_n_m);
@@ -242,10 +279,40 @@ void GearedOdeArm::set_braked(std::size_t i, bool braked) {
   if (failed_) return;
   Driven& d = driven_[i];
   if (d.drive.braked() == braked) return;
+  if (!braked) d.link_torque_n_m = ode_->drive_torque_n_m(d.joint);   // what the brake held
   d.drive.set_braked(braked, t_s_);
   d.ramp_ready = false;  // a released motor starts from rest with a zero-order step
+  if (!braked) locked_at_rest_ = false;
   // Locked where it is now; on release the target follows the motor again from the next step.
   if (braked) ode_->set_target_rad(d.joint, ode_->position_rad(d.joint));
+  // At rest, the ODE arm is rebuilt before the next step with the braked joints welded and the
+  // released one free (point 6); in motion a braked joint stays a servo with a fixed target.
+  if (at_rest_ && step_only_what_moves_) relock_pending_ = true;
+}
+
+std::optional<std::string> GearedOdeArm::relock() {
+  const RobotDescription& r = ode_->robot();
+  std::vector<double> q(r.joints.size(), 0.0);
+  for (std::size_t j : moving_joints_) q[j] = ode_->position_rad(j);
+  OdeArticulatedArm::Options options = ode_options_;
+  options.locked_joints.clear();
+  for (std::size_t k = 0; k < moving_joints_.size(); ++k) {
+    const std::size_t di = driven_index_of_moving_[k];
+    if (di == kNotDriven || driven_[di].drive.braked()) options.locked_joints.push_back(r.joints[moving_joints_[k]].name);
+  }
+  const double potential_before = ode_->potential_energy_j();
+  const double kinetic_before = ode_->kinetic_energy_j();
+  auto rebuilt = OdeArticulatedArm::build(r, q, options);
+  if (!rebuilt) return "rebuilding the ODE arm with other joints locked: " + rebuilt.error;
+  ode_ = std::move(*rebuilt.value);
+  // Bodies welded to the base leave ODE's potential sum, and the new bodies start at rest: the
+  // books keep the potential of the pose and count the kinetic energy left (below ~1e-12 J at
+  // the rest threshold) as absorbed by the locks.
+  potential_offset_j_ += potential_before - ode_->potential_energy_j();
+  hold_work_j_ -= kinetic_before;
+  arm_kinetic_j_ = ode_->kinetic_energy_j();
+  arm_potential_j_ = ode_->potential_energy_j() + potential_offset_j_;
+  return std::nullopt;
 }
 
 bool GearedOdeArm::braked(std::size_t i) const { return driven_[i].drive.braked(); }

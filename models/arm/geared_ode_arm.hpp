@@ -9,7 +9,8 @@
 //  1. Over [t, t+h] each motor integrates (CVODE) with its voltage held and a load torque held:
 //     the torque τ_j(t) the arm needed at that joint during the previous step, reflected
 //     through the gear, τ_load = τ_j / (N η) when the motor drives the link and τ_j η / N when
-//     the link back-drives it (power flow judged from τ_j and the link speed at t).
+//     the link back-drives it, τ_j / N at rest and in between within a small speed band
+//     (gear_coupling.hpp; judged from τ_j and the link speed at t).
 //  2. The gear is rigid: the ODE joint is servoed onto θ_link(t+h) = θ_motor(t+h) / N (a hinge
 //     velocity motor asked for (θ_target - θ(t)) / h with unbounded torque), and the torque it
 //     applied, read through dJointFeedback, is τ_j(t+h) for the next step.
@@ -27,14 +28,23 @@
 //     inputs are continuous and CVODE keeps its BDF history. With a zero-order hold every 1 ms
 //     step was an input jump and a solver restart (about 86 % of the cost); the ramp lags the
 //     measured torque by half a step more, well inside the margin of 3. A change of the caller's
-//     voltage is a real jump: zero-order, restart. (Speed: tests/bench/bench_closed_loop,
-//     BM_PhysicsOnly.)
+//     voltage is a real jump: zero-order, restart. A caller's voltage that is a known function of
+//     time (plant::VoltageProfile, eq. (11)'s exponential) goes to the motor as that function,
+//     added to the ramped compensation voltage, and is smooth while the profile is unchanged.
+//     (Speed: tests/bench/bench_closed_loop.)
+//  6. Not stepping what does not move (issue 16). The joints that are not driven are welded in
+//     the ODE arm (OdeArticulatedArm::Options::locked_joints), and so are the braked ones once
+//     the arm is at rest (every joint's rate below 1e-6 rad/s after a step): a brake engaging
+//     or releasing at rest rebuilds the ODE arm, so that dWorldStep solves only for the joints
+//     that can move. A brake engaging in motion leaves its joint a servo with a fixed target
+//     until the next relock. Once every driven joint is braked and the arm is at rest, neither
+//     the motors nor ODE are stepped until a brake is released.
 // Measured (tests/arm, geared_ode_arm_test.cpp): halving h changes the link trajectories of
-// 2 s moves at 2 V by at most 0.014 % of the move (DESIGN.md allows 0.1 %), and the energy books
+// 2 s moves at 2 V by at most 0.0025 % of the move (DESIGN.md allows 0.1 %), and the energy books
 // close to 0.01-0.02 % of the electrical input (allowed: 1 %).
 //
 // Gravity compensation (ArmOptions::gravity_compensation, default on): each step adds to the
-// commanded voltage the holding voltage V_g = R_a τ_g / (N η K_T) of the current pose, τ_g being
+// commanded voltage the holding voltage V_g = R_a τ_g / (N K_T) of the current pose, τ_g being
 // gravity_torque_n_m(). The Jaco's low-level drive holds the arm; the BCI commands motion on top.
 //
 // Observables: link_angle_rad() is the ODE joint angle (what the simulated person sees; it equals
@@ -71,11 +81,13 @@ class GearedOdeArm final : public ArmPlant {
   const std::string& driven_joint_name(std::size_t i) const override;
   double gear_ratio() const override { return gear_.ratio; }
   double joint_gear_ratio(std::size_t i) const override { return driven_[i].gear.ratio; }
-  StepResult advance_to(double t_end_s, std::span<const double> voltages_v) override;
+  using ArmPlant::advance_to;
+  StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages) override;
   double time_s() const override { return t_s_; }
   double link_angle_rad(std::size_t i) const override;
   double link_speed_rad_s(std::size_t i) const override;
   plant::DcMotorState motor_state(std::size_t i) const override;
+  plant::DcMotorSolverStats motor_solver_stats(std::size_t i) const override { return driven_[i].drive.solver_stats(); }
   double gravity_torque_n_m(std::size_t i) const override;
   void set_braked(std::size_t i, bool braked) override;
   bool braked(std::size_t i) const override;
@@ -91,7 +103,8 @@ class GearedOdeArm final : public ArmPlant {
   // energy is computed from; link_speed_rad_s() is the motor's, h/2 newer).
   std::optional<double> joint_rate_rad_s(std::string_view joint) const;
   std::optional<Eigen::Isometry3d> link_pose(std::string_view link) const;   // world frame
-  double drive_torque_n_m(std::size_t i) const;   // link side, last step
+  // Link side, last step (a braked joint: its last driven step's, until it is released).
+  double drive_torque_n_m(std::size_t i) const;
   // Stability ratio bound of point 3 above, per driven joint (dimensionless, < 0.5).
   double coupling_ratio_bound(std::size_t i) const;
 
@@ -109,12 +122,15 @@ class GearedOdeArm final : public ArmPlant {
     double effort_limit_n_m = 0.0;
     double coupling_ratio_bound = 0.0;
     JointLimitReport report;
-    double last_command_v = 0.0;      // the caller's voltage of the previous step
+    VoltageProfile last_command;      // the caller's voltage of the previous step
     bool ramp_ready = false;          // the motor ran the previous step (not braked or released since)
   };
 
   GearedOdeArm() = default;
-  std::optional<std::string> step(double t_a_s, double t_b_s, std::span<const double> voltages_v);
+  std::optional<std::string> step(double t_a_s, double t_b_s, std::span<const VoltageProfile> voltages);
+  bool all_braked() const;
+  bool moving_joints_at_rest() const;
+  std::optional<std::string> relock();   // rebuilds ode_ with the held and braked joints welded
   StepResult fail(std::string why);
 
   GearParams gear_;   // the arm-wide gear (ArmOptions::gear_ratio, gear_efficiency)
@@ -134,6 +150,14 @@ class GearedOdeArm final : public ArmPlant {
   double arm_kinetic_j_ = 0.0;
   double arm_potential_j_ = 0.0;
   double arm_initial_mechanical_j_ = 0.0;
+  // Every joint at rest after the last step (true at the start): brake changes then relock.
+  bool at_rest_ = true;
+  // Every driven joint braked and every joint at rest after the last step: not stepped (step()).
+  bool locked_at_rest_ = false;
+  bool step_only_what_moves_ = true;       // ArmOptions::step_only_what_moves (and no leveled joints)
+  bool relock_pending_ = false;            // relock() before the next step
+  OdeArticulatedArm::Options ode_options_;  // as built by create() (locked_joints: the held ones)
+  double potential_offset_j_ = 0.0;        // potential of bodies welded to the base by relock(), J
   bool failed_ = false;
   std::string failure_reason_;
 };

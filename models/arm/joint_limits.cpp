@@ -21,20 +21,20 @@ double internal_step_end(double t0_s, double t_end_s, long k, long n) {
 }
 
 std::optional<std::string> check_advance_inputs(double t_s, double t_end_s,
-                                                std::span<const double> voltages_v,
+                                                std::span<const VoltageProfile> voltages,
                                                 std::size_t driven_joint_count) {
   char buf[200];
   if (!std::isfinite(t_end_s)) return std::string("non-finite t_end");
   if (t_end_s < t_s)
     return "t_end " + format_seconds(t_end_s) + " is before the current time " +
            format_seconds(t_s);
-  if (voltages_v.size() != driven_joint_count) {
-    std::snprintf(buf, sizeof buf, "%zu voltages given for %zu driven joints", voltages_v.size(),
+  if (voltages.size() != driven_joint_count) {
+    std::snprintf(buf, sizeof buf, "%zu voltages given for %zu driven joints", voltages.size(),
                   driven_joint_count);
     return std::string(buf);
   }
-  for (std::size_t i = 0; i < voltages_v.size(); ++i) {
-    if (!std::isfinite(voltages_v[i])) {
+  for (std::size_t i = 0; i < voltages.size(); ++i) {
+    if (!voltages[i].finite() || !std::isfinite(voltages[i].at(t_s)) || !std::isfinite(voltages[i].at(t_end_s))) {
       std::snprintf(buf, sizeof buf, "non-finite voltage for driven joint %zu", i);
       return std::string(buf) + " at t = " + format_seconds(t_s);
     }

@@ -41,7 +41,7 @@ std::optional<std::string> for_each_internal_step(double& t_s, double t_end_s, d
 
 // Why the inputs of advance_to() are unusable, or nothing.
 std::optional<std::string> check_advance_inputs(double t_s, double t_end_s,
-                                                std::span<const double> voltages_v,
+                                                std::span<const VoltageProfile> voltages,
                                                 std::size_t driven_joint_count);
 
 // If the joint went from q_a (at t_a) to q_b (at t_b) past lower or upper, the failure reason

@@ -29,12 +29,17 @@ class MotorDrive {
   plant::StepResult advance_to(double t_end_s, double voltage_v, double load_torque_n_m);
   // The same with a first-order hold of the inputs (plant::DcMotor::advance_to_ramped).
   plant::StepResult advance_to_ramped(double t_end_s, double voltage_v, double load_torque_n_m);
+  // Both with a known function of time added to the voltage (plant::VoltageProfile).
+  plant::StepResult advance_to(double t_end_s, double voltage_v, double load_torque_n_m, const plant::VoltageProfile& extra);
+  plant::StepResult advance_to_ramped(double t_end_s, double voltage_v, double load_torque_n_m, const plant::VoltageProfile& extra);
   void set_braked(bool braked, double t_s);
   bool braked() const { return braked_; }
 
   plant::DcMotorState state() const { return motor_.state(); }
   double load_work_j() const { return retired_.load_work_j + motor_.energy().load_work_j; }
   MotorDriveEnergy energy() const;
+  // CVODE's counters summed over the motor's life (across the restarts of set_braked()).
+  plant::DcMotorSolverStats solver_stats() const;
   const plant::DcMotorParams& params() const { return params_; }
   bool failed() const { return motor_.failed(); }
   const std::string& failure_reason() const { return motor_.failure_reason(); }
@@ -46,6 +51,7 @@ class MotorDrive {
   plant::SolverOptions solver_;
   plant::DcMotor motor_;
   MotorDriveEnergy retired_;       // ledgers of motors replaced by restart_at_rest()
+  plant::DcMotorSolverStats retired_stats_;   // and their solver counters
   bool braked_ = false;
 };
 

@@ -75,17 +75,19 @@ StepResult MotorOnlyArm::fail(std::string why) {
   return StepResult::failure(failure_reason_, t_s_);
 }
 
-StepResult MotorOnlyArm::advance_to(double t_end_s, std::span<const double> voltages_v) {
+StepResult MotorOnlyArm::advance_to(double t_end_s, std::span<const VoltageProfile> voltages) {
   if (failed_) return StepResult::failure(failure_reason_, t_s_);
-  if (auto why = check_advance_inputs(t_s_, t_end_s, voltages_v, driven_.size()))
+  if (auto why = check_advance_inputs(t_s_, t_end_s, voltages, driven_.size()))
     return fail(*why);
   if (t_end_s == t_s_) return StepResult::success(t_s_);
   auto step = [&](double t_a, double t_b) -> std::optional<std::string> {
     for (std::size_t i = 0; i < driven_.size(); ++i) {
       Driven& d = driven_[i];
       const double q_a = link_angle_rad(i);
-      // No arm: nothing loads the motor (τ_load = 0), nothing pulls it down.
-      const StepResult r = d.drive.advance_to(t_b, voltages_v[i], 0.0);
+      // No arm: nothing loads the motor (τ_load = 0), nothing pulls it down. The motor sees the
+      // caller's function of time; the same one as at the previous step is no jump (DcMotor).
+      const VoltageProfile& v = voltages[i];
+      const StepResult r = v.is_constant() ? d.drive.advance_to(t_b, v.amplitude_v, 0.0) : d.drive.advance_to(t_b, 0.0, 0.0, v);
       if (!r) return "driven joint " + d.name + ": motor: " + r.reason;
       note_speed(d.report, link_speed_rad_s(i), d.speed_limit_rad_s);
       if (auto why = position_limit_crossing(d.name, d.lower_rad, d.upper_rad, t_a, q_a, t_b, link_angle_rad(i))) return why;

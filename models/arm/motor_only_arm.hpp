@@ -26,11 +26,13 @@ class MotorOnlyArm final : public ArmPlant {
   const std::string& driven_joint_name(std::size_t i) const override { return driven_[i].name; }
   double gear_ratio() const override { return gear_ratio_; }
   double joint_gear_ratio(std::size_t i) const override { return driven_[i].gear_ratio; }
-  StepResult advance_to(double t_end_s, std::span<const double> voltages_v) override;
+  using ArmPlant::advance_to;
+  StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages) override;
   double time_s() const override { return t_s_; }
   double link_angle_rad(std::size_t i) const override;
   double link_speed_rad_s(std::size_t i) const override;
   plant::DcMotorState motor_state(std::size_t i) const override;
+  plant::DcMotorSolverStats motor_solver_stats(std::size_t i) const override { return driven_[i].drive.solver_stats(); }
   double gravity_torque_n_m(std::size_t) const override { return 0.0; }
   void set_braked(std::size_t i, bool braked) override;
   bool braked(std::size_t i) const override { return driven_[i].drive.braked(); }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace bcisim::arm {
 
@@ -79,7 +80,11 @@ void restore(dBodyID b, const BodySnapshot& s) {
 }  // namespace
 
 OdeArticulatedArm::OdeArticulatedArm(RobotDescription robot, const Options& options)
-    : robot_(std::move(robot)), options_(options) {}
+    : robot_(std::move(robot)), options_(options) {
+  welded_ = robot_;
+  locked_.assign(robot_.joints.size(), false);
+  locked_rad_.assign(robot_.joints.size(), 0.0);
+}
 
 OdeArticulatedArm::~OdeArticulatedArm() = default;
 
@@ -113,6 +118,19 @@ OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
         return Result::failure(where + "leveled joint " + robot.joints[lower].name +
                                " is below leveled joint " + robot.joints[upper].name +
                                " (at most one on any path from the root)");
+  for (const std::string& name : options.locked_joints) {
+    const auto j = robot.joint_index(name);
+    if (!j || !robot.joints[*j].moves())
+      return Result::failure(where + "locked joint " + name + " is not a moving joint");
+    if (!a.leveled_joint_indices_.empty())
+      return Result::failure(where + "locked joint " + name + ": an arm with leveled joints locks none");
+    // The child frame is origin * R(axis, q): at the lock, a fixed joint with that origin.
+    JointDescription& welded = a.welded_.joints[*j];
+    welded.origin = welded.origin * Eigen::AngleAxisd(initial_positions_rad[*j], welded.axis);
+    welded.kind = JointKind::kFixed;
+    a.locked_[*j] = true;
+    a.locked_rad_[*j] = initial_positions_rad[*j];
+  }
   if (!a.library_.ok()) return Result::failure("ODE initialisation (dInitODE2) failed");
   if (auto why = a.create_world(options)) return Result::failure(*why);
   if (auto why = a.create_bodies(initial_positions_rad)) return Result::failure(*why);
@@ -139,7 +157,7 @@ std::optional<std::string> OdeArticulatedArm::create_world(const Options& option
 
 // One ODE body per rigid group (links joined by fixed joints), at the group's centre of mass.
 std::optional<std::string> OdeArticulatedArm::create_bodies(std::span<const double> initial_positions_rad) {
-  const RobotDescription& r = robot_;
+  const RobotDescription& r = welded_;
   const std::string where = r.source_path + ": ";
   initial_link_poses_ = link_poses(r, initial_positions_rad, leveled_joint_indices_);
   const std::vector<RigidGroup> groups = rigid_groups(r);
@@ -195,7 +213,7 @@ std::optional<std::string> OdeArticulatedArm::create_bodies(std::span<const doub
 
 // One ODE hinge per moving joint, with the bound on the inertia it drives.
 std::optional<std::string> OdeArticulatedArm::create_hinges(std::span<const double> initial_positions_rad) {
-  const RobotDescription& r = robot_;
+  const RobotDescription& r = welded_;   // locked joints are fixed there: no hinge
   dWorldID world = world_.get();
   hinge_of_joint_.assign(r.joints.size(), kNone);
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
@@ -339,22 +357,28 @@ OdeArticulatedArm::Hinge& OdeArticulatedArm::hinge(std::size_t joint) {
 }
 
 double OdeArticulatedArm::position_rad(std::size_t joint) const {
-  return hinge(joint).position_rad;
+  return locked_[joint] ? locked_rad_[joint] : hinge(joint).position_rad;
 }
 
-double OdeArticulatedArm::rate_rad_s(std::size_t joint) const { return hinge(joint).rate_rad_s; }
+double OdeArticulatedArm::rate_rad_s(std::size_t joint) const {
+  return locked_[joint] ? 0.0 : hinge(joint).rate_rad_s;
+}
 
-double OdeArticulatedArm::last_step_work_j(std::size_t joint) const { return hinge(joint).work_j; }
+double OdeArticulatedArm::last_step_work_j(std::size_t joint) const {
+  return locked_[joint] ? 0.0 : hinge(joint).work_j;
+}
 
 double OdeArticulatedArm::drive_torque_n_m(std::size_t joint) const {
-  return hinge(joint).torque_n_m;
+  return locked_[joint] ? locked_holding_torque_n_m(joint) : hinge(joint).torque_n_m;
 }
 
 void OdeArticulatedArm::set_target_rad(std::size_t joint, double target_rad) {
+  if (locked_[joint]) return;   // welded at its lock angle
   hinge(joint).target_rad = target_rad;
 }
 
 double OdeArticulatedArm::inertia_bound_kg_m2(std::size_t joint) const {
+  if (locked_[joint]) throw std::logic_error("OdeArticulatedArm::inertia_bound_kg_m2: joint " + robot_.joints[joint].name + " is locked");
   return hinge(joint).inertia_bound_kg_m2;
 }
 
@@ -438,7 +462,26 @@ std::optional<std::string> OdeArticulatedArm::step(double h_s) {
   return std::nullopt;
 }
 
+double OdeArticulatedArm::locked_holding_torque_n_m(std::size_t joint) const {
+  // Minus the moment of the weights of the links beyond the joint about its axis; a locked joint
+  // may sit inside a body, so the links are summed, not the bodies (no leveled joints here).
+  const JointDescription& jd = robot_.joints[joint];
+  const Eigen::Isometry3d child = link_pose(jd.child_link);
+  const Eigen::Vector3d p = child.translation();
+  const Eigen::Vector3d axis = child.linear() * jd.axis;
+  const Eigen::Vector3d g(0.0, 0.0, -options_.gravity_m_s2);
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t l = 0; l < robot_.links.size(); ++l) {
+    const auto& mass = robot_.links[l].mass;
+    if (!mass || !is_descendant(robot_, l, jd.child_link)) continue;
+    const Eigen::Vector3d c = link_pose(l) * mass->com_m;
+    moment += (c - p).cross(mass->mass_kg * g);
+  }
+  return -axis.dot(moment);
+}
+
 double OdeArticulatedArm::holding_torque_n_m(std::size_t joint) const {
+  if (locked_[joint]) return locked_holding_torque_n_m(joint);
   const Hinge& h = hinge(joint);
   const Eigen::Vector3d p = anchor_m(h);
   const Eigen::Vector3d g(0.0, 0.0, -options_.gravity_m_s2);

@@ -29,6 +29,16 @@
 // at the leveled anchor only (holding_torque_n_m), their moment going to the linkage. At most
 // one leveled joint on any path from the root.
 //
+// Locked joints (Options::locked_joints): a moving joint that a brake or a hold keeps at its
+// initial angle is, for the dynamics, a fixed joint at that angle; it is welded (its child joins
+// its parent's rigid group, exactly as a fixed joint's does) and ODE gets no hinge for it, so a
+// dWorldStep solves only for the joints that can move (issue 16: the Jaco with one of its six
+// joints free is one body and one hinge instead of six and six). A locked joint reports its lock
+// angle, rate 0, no work, and as its drive torque the static holding torque of the pose, which
+// is what a brake at rest carries. An arm with leveled joints locks nothing (the holding torques
+// through a linkage assume a body per joint). GearedOdeArm rebuilds its ODE arm with another set
+// of locked joints when a brake engages or releases while the arm is at rest.
+//
 // Stepping is dWorldStep only (DESIGN.md: deterministic; dWorldQuickStep shuffles its rows with
 // ODE's global random generator). ERP 0.2 and CFM 1e-10 are set explicitly (ODE's double-precision
 // defaults), before any joint exists, since a joint copies the world's CFM when it is created.
@@ -60,6 +70,9 @@ class OdeArticulatedArm {
     // Moving joints kept level by a linkage (see above), by name; build() refuses unknown or
     // fixed joints and a leveled joint below another.
     std::vector<std::string> leveled_joints;
+    // Moving joints welded at their initial angle (see above), by name; build() refuses unknown
+    // or fixed joints, and any lock in an arm with leveled joints.
+    std::vector<std::string> locked_joints;
   };
 
   // initial_positions_rad: one per robot joint (fixed joints' values ignored). Errors name the
@@ -96,7 +109,9 @@ class OdeArticulatedArm {
   double holding_torque_n_m(std::size_t joint) const;
   // A bound, valid in every pose, on the moment of inertia about the joint's axis of everything
   // distal to it: Σ m r_max² + λ_max(I_c), r_max the length of the kinematic path to the COM.
+  // Not for a locked joint (std::logic_error).
   double inertia_bound_kg_m2(std::size_t joint) const;
+  bool locked(std::size_t joint) const { return locked_[joint]; }
 
   double kinetic_energy_j() const;
   double potential_energy_j() const;   // Σ m g z_com
@@ -151,7 +166,13 @@ class OdeArticulatedArm {
   const Hinge& hinge(std::size_t joint) const;
   Hinge& hinge(std::size_t joint);
 
-  RobotDescription robot_;
+  // The static holding torque of a locked joint, from the links beyond it (holding_torque_n_m).
+  double locked_holding_torque_n_m(std::size_t joint) const;
+
+  RobotDescription robot_;     // as given (locked joints still moving ones)
+  RobotDescription welded_;    // what ODE is built from: locked joints made fixed at their angle
+  std::vector<bool> locked_;          // per robot joint
+  std::vector<double> locked_rad_;    // per robot joint: the lock angle (unwrapped), if locked
   Options options_;
   std::vector<std::size_t> body_of_link_;          // kNoBody for the world group
   std::vector<Eigen::Isometry3d> link_in_group_root_;

@@ -71,7 +71,8 @@ struct DcMotor::Impl {
     u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
     return a + (b - a) * u;
   }
-  double voltage_at(double t) const { return ramp(t, voltage_start_v, held_voltage_v); }
+  VoltageProfile held_profile;   // added to the held or ramped voltage (voltage_profile.hpp)
+  double voltage_at(double t) const { return ramp(t, voltage_start_v, held_voltage_v) + held_profile.at(t); }
   double load_at(double t) const { return ramp(t, load_start_n_m, held_load_n_m); }
   bool failed = false;
   std::string failure_reason;
@@ -244,22 +245,31 @@ DcMotor::DcMotor(DcMotor&&) noexcept = default;
 DcMotor& DcMotor::operator=(DcMotor&&) noexcept = default;
 
 StepResult DcMotor::advance_to(double t_end_s, double voltage_v, double load_torque_n_m) {
-  return advance(t_end_s, voltage_v, load_torque_n_m, false);
+  return advance(t_end_s, voltage_v, load_torque_n_m, false, VoltageProfile{});
+}
+
+StepResult DcMotor::advance_to(double t_end_s, double voltage_v, double load_torque_n_m, const VoltageProfile& extra) {
+  return advance(t_end_s, voltage_v, load_torque_n_m, false, extra);
 }
 
 StepResult DcMotor::advance_to_ramped(double t_end_s, double voltage_v, double load_torque_n_m) {
-  return advance(t_end_s, voltage_v, load_torque_n_m, true);
+  return advance(t_end_s, voltage_v, load_torque_n_m, true, VoltageProfile{});
 }
 
-StepResult DcMotor::advance(double t_end_s, double voltage_v, double load_torque_n_m, bool ramped) {
+StepResult DcMotor::advance_to_ramped(double t_end_s, double voltage_v, double load_torque_n_m, const VoltageProfile& extra) {
+  return advance(t_end_s, voltage_v, load_torque_n_m, true, extra);
+}
+
+StepResult DcMotor::advance(double t_end_s, double voltage_v, double load_torque_n_m, bool ramped, const VoltageProfile& extra) {
   if (!impl_) return StepResult::failure("DcMotor used after move", 0.0);
   Impl& m = *impl_;
   if (m.failed) return StepResult::failure(m.failure_reason, m.t_s);
 
-  if (!std::isfinite(t_end_s) || !std::isfinite(voltage_v) || !std::isfinite(load_torque_n_m)) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "non-finite input (t_end %g s, voltage %g V, load %g N·m)",
-                  t_end_s, voltage_v, load_torque_n_m);
+  if (!std::isfinite(t_end_s) || !std::isfinite(voltage_v) || !std::isfinite(load_torque_n_m) || !extra.finite() ||
+      !std::isfinite(extra.at(t_end_s))) {
+    char buf[220];
+    std::snprintf(buf, sizeof buf, "non-finite input (t_end %g s, voltage %g V + %g exp(-%g (t - %g)) V, load %g N·m)",
+                  t_end_s, voltage_v, extra.amplitude_v, extra.decay_per_s, extra.t_ref_s, load_torque_n_m);
     m.fail(std::string(buf) + " at t = " + format_time(m.t_s));
     return StepResult::failure(m.failure_reason, m.t_s);
   }
@@ -272,13 +282,13 @@ StepResult DcMotor::advance(double t_end_s, double voltage_v, double load_torque
   void* mem = m.cvode.get();
   m.segment_t0_s = m.t_s;
   m.segment_t1_s = t_end_s;
-  if (ramped) {
+  if (ramped && extra == m.held_profile) {
     // First-order hold: continuous inputs, no restart.
     m.voltage_start_v = m.held_voltage_v;
     m.load_start_n_m = m.held_load_n_m;
     m.held_voltage_v = voltage_v;
     m.held_load_n_m = load_torque_n_m;
-  } else if (voltage_v != m.held_voltage_v || load_torque_n_m != m.held_load_n_m) {
+  } else if (voltage_v != m.held_voltage_v || load_torque_n_m != m.held_load_n_m || extra != m.held_profile) {
     // A jump of the held input is a discontinuity of the right-hand side: restart the BDF
     // history at the jump (CVODE's error estimator and Nordsieck history assume a smooth f).
     const DcMotorSolverStats before = m.live_stats();
@@ -286,6 +296,7 @@ StepResult DcMotor::advance(double t_end_s, double voltage_v, double load_torque
     m.held_load_n_m = load_torque_n_m;
     m.voltage_start_v = voltage_v;
     m.load_start_n_m = load_torque_n_m;
+    m.held_profile = extra;
     const int flag = CVodeReInit(mem, m.t_s, m.y.get());
     if (flag < 0) {
       m.fail("CVodeReInit failed: " + cvode_flag_name(flag) + " at t = " + format_time(m.t_s) +

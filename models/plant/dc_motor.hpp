@@ -26,6 +26,7 @@
 #include "models/plant/dc_motor_params.hpp"
 #include "models/plant/solver_options.hpp"
 #include "models/plant/step_result.hpp"
+#include "models/plant/voltage_profile.hpp"
 
 namespace bcisim::plant {
 
@@ -60,6 +61,15 @@ struct DcMotorSolverStats {
   long jacobian_evaluations = 0;
   long error_test_failures = 0;
   long reinitializations = 0;  // CVodeReInit calls (held input jumps)
+
+  DcMotorSolverStats& operator+=(const DcMotorSolverStats& o) {
+    steps += o.steps;
+    rhs_evaluations += o.rhs_evaluations;
+    jacobian_evaluations += o.jacobian_evaluations;
+    error_test_failures += o.error_test_failures;
+    reinitializations += o.reinitializations;
+    return *this;
+  }
 };
 
 // Before the first advance_to() the held input is 0 V and 0 N·m, so a first call with another
@@ -82,6 +92,10 @@ class DcMotor {
   // Non-finite inputs, solver failures and non-finite states are failures; once failed, every
   // later call returns the same failure (the state is left at the last good communication point).
   StepResult advance_to(double t_end_s, double voltage_v, double load_torque_n_m = 0.0);
+  // The same with a known function of time added to the held voltage (voltage_profile.hpp): the
+  // armature sees voltage_v + extra.at(t). A profile different from the previous call's is a
+  // jump, like a different held value.
+  StepResult advance_to(double t_end_s, double voltage_v, double load_torque_n_m, const VoltageProfile& extra);
 
   // First-order hold: the inputs ramp linearly from the values in effect at time_s() (those the
   // previous call ended with) to voltage_v and load_torque_n_m at t_end_s. The inputs stay
@@ -90,6 +104,10 @@ class DcMotor {
   // compensation voltage), restarting at every step is most of the cost. A later zero-order
   // advance_to() whose held value differs from the ramp's end is a jump, and restarts.
   StepResult advance_to_ramped(double t_end_s, double voltage_v, double load_torque_n_m);
+  // The same with a known function of time added to the ramped voltage. With the previous call's
+  // profile the input stays smooth (no restart); with another one the profile jumps at time_s(),
+  // and the step is a zero-order one at the new values (a restart).
+  StepResult advance_to_ramped(double t_end_s, double voltage_v, double load_torque_n_m, const VoltageProfile& extra);
 
   double time_s() const;
   DcMotorState state() const;
@@ -100,7 +118,7 @@ class DcMotor {
   const std::string& failure_reason() const;   // empty unless failed()
 
  private:
-  StepResult advance(double t_end_s, double voltage_v, double load_torque_n_m, bool ramped);
+  StepResult advance(double t_end_s, double voltage_v, double load_torque_n_m, bool ramped, const VoltageProfile& extra);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;   // heap-pinned: CVODE keeps a pointer to it as user data

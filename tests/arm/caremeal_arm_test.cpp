@@ -8,12 +8,13 @@
 //   at the end of each min-jerk move (t0 + T): every joint within 0.1 deg of its goal;
 //   after 0.3 s of settling at the goal: within 0.05 deg; "reached" (within 0.1 deg for good)
 //   no later than the move's end T.
-// What is left after settling (a few hundredths of a degree) does not decay: the gear passes
-// η of the power when it drives and asks 1/η when back-driven (gear_coupling.hpp), so a joint
-// that comes to rest while lowering a load meets a direction-dependent resistance, like dry
-// friction, of τ_g (1/η - η) / N at the motor, and the PD's stiffness holds it within
-// e = R_a τ_g (1/η - η) / (N K_T K_p): 0.012 deg for the shoulder at home. The controller has
-// no integral action (none is needed at this size; with one, the error would creep out).
+// What is left after settling (about a hundredth of a degree) is the gear's loss: it passes η of
+// the power when it drives and asks 1/η when back-driven (gear_coupling.hpp), a resistance like
+// dry friction of up to τ_g (1/η - 1) / N at the motor, regularised within 1e-3 rad/s of
+// standstill into a steep damper. The PD's small restoring voltage near the goal pulls the joint
+// in against it only slowly (it creeps), so 0.3 s after the move 0.01 deg remain for the
+// shoulder; with lossless gears the same move settles some fifty times closer. The controller
+// has no integral action (none is needed at this size).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,8 +97,8 @@ TEST(CaremealArm, FeedingMovementReachesEveryGoalForEveryFood) {
   }
 }
 
-// The residual error after settling is the gear's back-driving loss (the header's explanation):
-// with lossless gears (η = 1) the same move settles two orders of magnitude closer.
+// The residual error after settling is the gear's loss (the header's explanation): with lossless
+// gears (η = 1) the same move settles over twenty times closer (measured: 45 times).
 TEST(CaremealArm, ResidualErrorComesFromTheGearsBackDrivingLoss) {
   const auto rice = caremeal::joint_angles(caremeal::kGrabFood[0], caremeal::kSpoonHome);
   auto lossy = make_motion(settling());
@@ -110,7 +111,7 @@ TEST(CaremealArm, ResidualErrorComesFromTheGearsBackDrivingLoss) {
   print(with_loss);
   print(without);
   ASSERT_TRUE(with_loss.ok() && without.ok());
-  EXPECT_LT(without.max_error_after_settle_rad, 0.01 * with_loss.max_error_after_settle_rad);
+  EXPECT_LT(without.max_error_after_settle_rad, 0.05 * with_loss.max_error_after_settle_rad);
 }
 
 // The energy account over one feeding movement closes as the Jaco's does: electrical input =

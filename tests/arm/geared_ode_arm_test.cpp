@@ -8,10 +8,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "models/arm/arm_factory.hpp"
 #include "models/arm/geared_ode_arm.hpp"
+#include "models/arm/jaco_j2n6s300.hpp"
+#include "models/arm/ode_articulated_arm.hpp"
+#include "models/arm/robot_description.hpp"
 
 namespace bcisim::arm {
 namespace {
@@ -233,6 +238,145 @@ TEST(GearedOdeArm, HeldWristJointsStayPut) {
   }
   std::printf("held joints 4-6: largest drift %.3g rad\n", worst);
   EXPECT_LT(worst, 1e-9);
+}
+
+// A small lowering voltage against the gear's standstill (gear_coupling.hpp). The old switch at
+// 1e-6 rad/s between the driving form (inside) and the measured one stuck the link: lowering,
+// the back-driven form leaves the compensation (made for the driving form) 0.36 V too strong, so
+// the link stopped, switched forms and chattered at ±1e-4 rad/s with CVODE at 24 steps per
+// 1 ms step (issue 16). With the band the link creeps down smoothly at the speed where the
+// blended factor balances the voltage, and CVODE takes about one step per step.
+TEST(GearedOdeArm, ASmallLoweringVoltageCreepsSmoothlyWithoutChattering) {
+  auto arm = make();
+  ASSERT_TRUE(arm);
+  arm->set_braked(0, true);
+  arm->set_braked(2, true);
+  ASSERT_GT(arm->gravity_torque_n_m(1), 5.0);   // joint 2 holds the arm up: negative volts lower it
+  long steps_at_1s = 0;
+  double slowest = -1e9;
+  double fastest = 1e9;
+  const Trace t = run(*arm, 2000, [](std::int64_t) { return Volts{0, -0.1, 0}; }, [&](GearedOdeArm& a, std::int64_t k) {
+    if (k == 1001) steps_at_1s = a.motor_solver_stats(1).steps;
+    if (k > 1000) {
+      slowest = std::max(slowest, a.link_speed_rad_s(1));
+      fastest = std::min(fastest, a.link_speed_rad_s(1));
+    }
+  });
+  ASSERT_TRUE(t.last) << t.last.reason;
+  const long steps = arm->motor_solver_stats(1).steps - steps_at_1s;
+  std::printf("-0.1 V on joint 2, second 2: link speed in [%.4g, %.4g] rad/s, %ld CVODE steps\n", fastest, slowest, steps);
+  EXPECT_LT(slowest, 0.0);                          // moving down all the time
+  EXPECT_LT(slowest - fastest, 0.1 * std::abs(fastest));   // smoothly
+  EXPECT_LE(steps, 1100);                           // 1000 communication steps
+}
+
+// ArmOptions::step_only_what_moves (point 6 of geared_ode_arm.hpp): welding the held and braked
+// joints, rebuilding at each brake change at rest and skipping the steps of a locked arm give
+// the motion of the full articulated arm with every joint a servo, stepped at every step. Not
+// bit for bit: ODE integrates a composite body's rotation in one piece (its gyroscopic term), so
+// the two differ at the scheme's first order in h, and the difference halves with h.
+TEST(GearedOdeArm, SteppingOnlyWhatMovesIsTheFullArmToFirstOrderInH) {
+  // Joints 1 and 3 braked at the start; joint 2 moves up and settles; it is braked and the arm
+  // waits locked; joint 1 is released and turns.
+  const auto script = [](GearedOdeArm& a, std::int64_t k) {
+    if (k == 1) {
+      a.set_braked(0, true);
+      a.set_braked(2, true);
+    }
+    if (k == 2001) a.set_braked(1, true);
+    if (k == 2501) a.set_braked(0, false);
+  };
+  const auto volts = [](std::int64_t k) {
+    if (k <= 500) return Volts{0, 2, 0};
+    if (k > 2500 && k <= 3000) return Volts{-1.5, 0, 0};
+    return Volts{0, 0, 0};
+  };
+  struct Pair {
+    double angle_difference = 0.0;   // of the largest move
+    ArmEnergyAccount lean, full;
+  };
+  const auto compare = [&](double h_s) {
+    ArmOptions lean_options;
+    lean_options.communication_step_s = h_s;
+    ArmOptions full_options = lean_options;
+    full_options.step_only_what_moves = false;
+    auto lean = make(lean_options);
+    auto full = make(full_options);
+    Pair p;
+    if (!lean || !full) return p;
+    long steps_locked = 0;
+    const auto lean_script = [&](GearedOdeArm& a, std::int64_t k) {
+      script(a, k);
+      if (k == 2101) steps_locked = a.motor_solver_stats(1).steps;
+      if (k > 2101 && k <= 2500) {
+        EXPECT_EQ(a.motor_solver_stats(1).steps, steps_locked) << k;   // locked at rest: not stepped
+      }
+    };
+    // advance_to() every 1 ms in both; at h = 0.5 ms each call is two internal steps.
+    const Trace a = run(*lean, 4000, volts, lean_script);
+    const Trace b = run(*full, 4000, volts, script);
+    EXPECT_TRUE(a.last && b.last) << a.last.reason << b.last.reason;
+    p.angle_difference = relative_difference(a, b);
+    p.lean = lean->energy();
+    p.full = full->energy();
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(lean->drive_torque_n_m(i), full->drive_torque_n_m(i), 1e-4) << i;
+    return p;
+  };
+  const Pair at_1ms = compare(1e-3);
+  const Pair at_half = compare(0.5e-3);
+  std::printf("welded and skipped vs full arm: largest angle difference %.3g of the largest move at h = 1 ms, %.3g at 0.5 ms\n",
+              at_1ms.angle_difference, at_half.angle_difference);
+  std::printf("electrical input %.9g vs %.9g J, mechanical change %.9g vs %.9g J, residual %.3g J\n", at_1ms.lean.electrical_input_j,
+              at_1ms.full.electrical_input_j, at_1ms.lean.arm_mechanical_change_j(), at_1ms.full.arm_mechanical_change_j(),
+              at_1ms.lean.residual_j());
+  EXPECT_LT(at_1ms.angle_difference, 1e-4);
+  EXPECT_LT(at_half.angle_difference, 0.6 * at_1ms.angle_difference);   // first order in h
+  EXPECT_NEAR(at_1ms.lean.electrical_input_j, at_1ms.full.electrical_input_j, 1e-4 * at_1ms.full.electrical_input_j);
+  EXPECT_NEAR(at_1ms.lean.arm_mechanical_change_j(), at_1ms.full.arm_mechanical_change_j(),
+              1e-4 * std::abs(at_1ms.full.arm_mechanical_change_j()));
+  EXPECT_LT(std::abs(at_1ms.lean.residual_j()), 0.01 * at_1ms.lean.electrical_input_j);
+}
+
+// OdeArticulatedArm::Options::locked_joints: a locked joint is welded at its angle (no hinge) and
+// reports that angle, rate 0, no work, and the static holding torque; the arm's geometry and every
+// joint's holding torque are those of the unlocked arm in the same pose.
+TEST(OdeArticulatedArm, LockedJointsAreWeldedWithTheSameGeometryAndHoldingTorques) {
+  auto robot = load_robot_description(jaco::default_urdf_path(), {});
+  ASSERT_TRUE(robot) << robot.error;
+  std::vector<double> q(robot.value->joints.size(), 0.0);
+  for (std::size_t i = 0; i < jaco::kJointNames.size(); ++i) q[*robot.value->joint_index(jaco::kJointNames[i])] = jaco::kHomePoseRad[i];
+  auto free_arm = OdeArticulatedArm::build(*robot.value, q, {});
+  OdeArticulatedArm::Options locking;
+  locking.locked_joints = {jaco::kJointNames[0], jaco::kJointNames[2], jaco::kJointNames[3], jaco::kJointNames[4], jaco::kJointNames[5]};
+  auto locked_arm = OdeArticulatedArm::build(*robot.value, q, locking);
+  ASSERT_TRUE(free_arm && locked_arm) << free_arm.error << locked_arm.error;
+  const OdeArticulatedArm& a = **free_arm.value;
+  const OdeArticulatedArm& b = **locked_arm.value;
+  for (std::size_t i = 0; i < jaco::kJointNames.size(); ++i) {
+    const std::size_t j = *robot.value->joint_index(jaco::kJointNames[i]);
+    EXPECT_EQ(b.locked(j), i != 1) << i;
+    EXPECT_EQ(b.position_rad(j), jaco::kHomePoseRad[i]) << i;
+    const double tau = a.holding_torque_n_m(j);
+    EXPECT_NEAR(b.holding_torque_n_m(j), tau, 1e-9 * std::max(1.0, std::abs(tau))) << i;
+    if (b.locked(j)) {
+      EXPECT_EQ(b.rate_rad_s(j), 0.0);
+      EXPECT_EQ(b.last_step_work_j(j), 0.0);
+      EXPECT_EQ(b.drive_torque_n_m(j), b.holding_torque_n_m(j));
+      EXPECT_THROW((void)b.inertia_bound_kg_m2(j), std::logic_error);
+    }
+  }
+  for (std::size_t l = 0; l < robot.value->links.size(); ++l) {
+    const Eigen::Isometry3d pa = a.link_pose(l);
+    const Eigen::Isometry3d pb = b.link_pose(l);
+    EXPECT_LT((pa.matrix() - pb.matrix()).cwiseAbs().maxCoeff(), 1e-12) << robot.value->links[l].name;
+  }
+  // Link 1 (turned by the locked joint 1) joins the base: its weight leaves ODE's potential sum.
+  EXPECT_LT(b.potential_energy_j(), a.potential_energy_j());
+  OdeArticulatedArm::Options unknown;
+  unknown.locked_joints = {"no_such_joint"};
+  const auto refused = OdeArticulatedArm::build(*robot.value, q, unknown);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error.find("locked joint no_such_joint is not a moving joint"), std::string::npos) << refused.error;
 }
 
 TEST(GearedOdeArm, JointLimitFailsTheTrialWithItsReasonAndNoNaN) {

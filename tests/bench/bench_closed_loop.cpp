@@ -92,6 +92,7 @@ constexpr double kPartSeconds = 10.0;  // simulated seconds per iteration of the
 void BM_PhysicsOnly(benchmark::State& state) {
   auto sc = loop_scenario();
   double sim_s = 0.0;
+  double cvode_steps = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     auto arm = run::make_closed_loop_arm(sc);
@@ -102,8 +103,10 @@ void BM_PhysicsOnly(benchmark::State& state) {
     const int steps = static_cast<int>(kPartSeconds / sc.plant.communication_step);
     for (int k = 1; k <= steps; ++k) arm->advance_to(k * sc.plant.communication_step, v);
     sim_s += kPartSeconds;
+    cvode_steps += static_cast<double>(arm->motor_solver_stats(1).steps);
   }
   state.counters["rtf"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  state.counters["cvode_steps_per_sim_s"] = cvode_steps / sim_s;
 }
 BENCHMARK(BM_PhysicsOnly)->Unit(benchmark::kMillisecond);
 

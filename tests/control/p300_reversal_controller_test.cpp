@@ -229,5 +229,48 @@ TEST(P300Reversal, ClosedLoopWithDelayedP300SettlesNearTheTarget) {
   EXPECT_LT(m.ess_pct, 10.0);
 }
 
+// controller.voltage_output: continuous (issue 16): the command as the function of time it is.
+// At every tick the function gives what voltage_v() commands; it is one function from the motion
+// start to the first reversal, another after it, 0 in a pause, and none before the motion or
+// after the stop.
+TEST(P300Reversal, ContinuousVoltageIsTheTickVoltageAsOneFunctionPerPiece) {
+  P300ReversalParams params;
+  params.reversal_pause_s = 0.3;
+  P300ReversalController c(params);
+  c.begin_movement(0.0, 0.0);
+  EXPECT_FALSE(c.continuous_voltage(0.1));   // armed: no motion yet
+  const double t0 = 0.2505;
+  c.on_mi_direction(t0, Rotation::kClockwise);
+  const auto first = c.continuous_voltage(t0);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(*first, (plant::VoltageProfile{4.0, 0.5, t0}));   // eq. (11): s v0 exp(-lambda (t - t0))
+  const double p1 = 1.5;
+  bool reversed = false;
+  for (std::int64_t k = first_tick_at_or_after(t0); !c.finished() && tick_s(k) < 20.0; ++k) {
+    const double t = tick_s(k);
+    if (!reversed && t >= p1) {
+      c.on_p300(p1);
+      reversed = true;
+    }
+    const auto f = c.continuous_voltage(t);
+    const double v = c.voltage_v(t, 0.0);
+    if (c.finished()) {
+      EXPECT_EQ(v, 0.0);
+      break;
+    }
+    ASSERT_TRUE(f) << t;
+    EXPECT_DOUBLE_EQ(f->at(t), v) << "t = " << t;
+    if (!reversed) {
+      EXPECT_EQ(*f, *first) << t;
+    } else if (t < p1 + 0.3) {
+      EXPECT_EQ(*f, plant::VoltageProfile::constant(0.0)) << t;   // the pause
+    } else {
+      EXPECT_EQ(*f, (plant::VoltageProfile{-4.0, 0.5, t0})) << t;   // reversed, the same envelope
+    }
+  }
+  EXPECT_TRUE(c.finished());
+  EXPECT_FALSE(c.continuous_voltage(20.0));   // stopped
+}
+
 }  // namespace
 }  // namespace bcisim::control

@@ -255,5 +255,44 @@ TEST(DcMotor, RampedInputsAreContinuousAndNeedNoRestart) {
   EXPECT_NEAR(ramped.energy().balance_residual_j(), 0.0, 1e-7 * ramped.energy().electrical_input_j);
 }
 
+// eq. (11)'s exponential handed to CVODE as the function it is (VoltageProfile): against the
+// analytic solution of eq. (18) for V(t) = A exp(-lambda (t - t_ref)) (the linear system augmented
+// with the voltage, v' = -lambda v, by the matrix exponential), over 3 s of 1 ms calls with one
+// CVODE restart, the first call's; another profile is a jump (a second restart).
+TEST(DcMotor, ExponentialVoltageProfileIsIntegratedAsTheFunctionWithoutRestarts) {
+  const DcMotorParams p;
+  const VoltageProfile profile{-4.0, 0.5, 0.2};
+  DcMotor motor(p);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  m(0, 0) = -p.armature_resistance / p.armature_inductance;
+  m(0, 1) = -p.back_emf_constant / p.armature_inductance;
+  m(0, 3) = 1.0 / p.armature_inductance;
+  m(1, 0) = p.torque_constant / p.rotor_inertia;
+  m(1, 1) = -p.viscous_friction / p.rotor_inertia;
+  m(2, 1) = 1.0;
+  m(3, 3) = -profile.decay_per_s;
+  Eigen::Vector4d x0(0.0, 0.0, 0.0, profile.at(0.0));
+  for (std::int64_t k = 1; k <= 3000; ++k) {
+    const double t = seconds_at(k, kOneMsNs);
+    ASSERT_TRUE(motor.advance_to(t, 0.0, 0.0, profile).ok);
+    if (k % 1000 != 0) continue;
+    const Eigen::Vector4d exact = (m * t).exp() * x0;
+    std::printf("t = %.0f s: speed %.9g vs %.9g rad/s, angle %.9g vs %.9g rad\n", t, motor.state().speed_rad_s, exact(1),
+                motor.state().angle_rad, exact(2));
+    EXPECT_TRUE(close(motor.state().speed_rad_s, exact(1), 1e-6, 1e-9)) << t;
+    EXPECT_TRUE(close(motor.state().angle_rad, exact(2), 1e-6, 1e-9)) << t;
+    EXPECT_TRUE(close(motor.state().current_a, exact(0), 1e-6, 1e-9)) << t;
+  }
+  EXPECT_EQ(motor.stats().reinitializations, 1);
+  std::printf("CVODE steps over 3000 calls: %ld\n", motor.stats().steps);
+  EXPECT_LT(motor.stats().steps, 4000);
+  EXPECT_NEAR(motor.energy().balance_residual_j(), 0.0, 1e-7 * std::abs(motor.energy().electrical_input_j));
+  const VoltageProfile reversed{4.0, 0.5, 0.2};
+  ASSERT_TRUE(motor.advance_to(3.001, 0.0, 0.0, reversed).ok);
+  EXPECT_EQ(motor.stats().reinitializations, 2);
+  const VoltageProfile not_finite{1.0, std::numeric_limits<double>::quiet_NaN(), 0.0};
+  EXPECT_FALSE(motor.advance_to(3.002, 0.0, 0.0, not_finite).ok);
+}
+
 }  // namespace
 }  // namespace bcisim::plant

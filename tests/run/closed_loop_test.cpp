@@ -4,10 +4,14 @@
 // The Table IX / X figures are measured by the shipped scenarios, not asserted here.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -102,6 +106,47 @@ TEST(ClosedLoop, PerfectDecodersMoveEveryLinkAndReportEveryMetric) {
   EXPECT_LT(ess[ess.size() / 2], 5.0);  // median
   EXPECT_EQ(std::count(out.trials_csv.begin(), out.trials_csv.end(), '\n'), 1 + 12);
   EXPECT_NE(out.summary.find("Table IX"), std::string::npos);
+}
+
+// Issue 16's cheaper physics does not change the movements beyond their stated bounds: the ODE
+// arm with held and braked joints welded and a locked arm not stepped (arm.step_only_what_moves)
+// against the full arm stepped at every 1 ms; eq. (11) handed to the motors as its function of
+// time (controller.voltage_output: continuous) against the 10 ms staircase, which commands up to
+// v0 lambda 10 ms / 2 = 0.5 % more volt-seconds per movement.
+TEST(ClosedLoop, WeldingLockedJointsAndTheContinuousVoltageKeepTheMovements) {
+  const auto final_and_start_deg = [](const run::ExperimentOutput& out) {
+    std::vector<std::pair<double, double>> rows;
+    std::istringstream lines(out.trials_csv);
+    std::string line;
+    std::getline(lines, line);  // header: start_deg and final_deg are the 12th and 14th columns
+    while (std::getline(lines, line)) {
+      std::istringstream cells(line);
+      std::vector<std::string> c;
+      for (std::string cell; std::getline(cells, cell, ',');) c.push_back(cell);
+      rows.emplace_back(std::stod(c.at(13)), std::stod(c.at(11)));
+    }
+    return rows;
+  };
+  const std::vector<std::string> base = perfect({"subjects.count=1", "task.trials=1"});
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> sets = base;
+    sets.insert(sets.end(), extra.begin(), extra.end());
+    return final_and_start_deg(run::execute(run::rakshit2020_experiments(), load("rakshit2020_proposed.yaml", sets)));
+  };
+  const auto lean = with({});
+  const auto full = with({"arm.step_only_what_moves=false"});
+  const auto sampled = with({"controller.voltage_output=sampled"});
+  ASSERT_EQ(lean.size(), 3u);
+  ASSERT_EQ(full.size(), lean.size());
+  ASSERT_EQ(sampled.size(), lean.size());
+  for (std::size_t m = 0; m < lean.size(); ++m) {
+    const double move = std::abs(lean[m].first - lean[m].second);
+    ASSERT_GT(move, 1.0) << m;
+    std::printf("movement %zu: %.4f deg moved; welded - full %.3g deg, continuous - sampled %.3g deg\n", m, move,
+                lean[m].first - full[m].first, lean[m].first - sampled[m].first);
+    EXPECT_LT(std::abs(lean[m].first - full[m].first), 1e-4 * move) << m;      // the arm test's bound
+    EXPECT_LT(std::abs(lean[m].first - sampled[m].first), 0.01 * move) << m;   // twice the staircase's surplus
+  }
 }
 
 TEST(ClosedLoop, SameScenarioAndSeedGiveIdenticalBytes) {

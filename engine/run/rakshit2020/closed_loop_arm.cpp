@@ -16,6 +16,7 @@ arm::ArmOptions to_arm_options(const scenario::Scenario& sc) {
   o.gear_ratio = sc.arm.gear_ratio;
   o.gear_efficiency = sc.arm.efficiency;
   o.gravity_compensation = sc.arm.gravity_compensation;
+  o.step_only_what_moves = sc.arm.step_only_what_moves;
   o.communication_step_s = sc.plant.communication_step;
   o.motor = to_motor_params(sc.plant.motor);
   o.solver = to_solver_options(sc.plant.solver);

@@ -137,6 +137,7 @@ class Trial {
     log_.begin_segment();  // this trial's clock starts at 0: keep its records together
     draw_targets();
     voltages_.assign(arm_->driven_joint_count(), 0.0);
+    profiles_.assign(arm_->driven_joint_count(), plant::VoltageProfile{});
     for (std::size_t j = 0; j < arm_->driven_joint_count(); ++j) arm_->set_braked(j, true);
   }
 
@@ -427,9 +428,21 @@ class Trial {
   }
 
   // ---- physics, control, recording ----------------------------------------------------------
+  // The step [now - h, now]. With controller.voltage_output: continuous the moving link's voltage
+  // is the controller's function of time (LinkController::continuous_voltage), handed to the
+  // arm as that function; otherwise, and whenever the controller has none, every joint gets the
+  // last control tick's voltage held (a staircase).
   void physics() {
     if (failed_) return;
-    const plant::StepResult r = arm_->advance_to(now_s(), voltages_);
+    for (std::size_t j = 0; j < voltages_.size(); ++j) profiles_[j] = plant::VoltageProfile::constant(voltages_[j]);
+    if (continuous_output_ && active_ && bci_.stage() == Stage::kMoving) {
+      if (const auto f = controller_->continuous_voltage(now_s())) {
+        const auto j = static_cast<std::size_t>(moving_joint_);
+        profiles_[j] = *f;
+        voltages_[j] = f->at(now_s());   // the trace's voltage column
+      }
+    }
+    const plant::StepResult r = arm_->advance_to(now_s(), std::span<const plant::VoltageProfile>(profiles_));
     if (!r.ok) {
       failed_ = true;
       log_.record(sim_.now(), "arm", "failure", {subject_field(), trial_field(), {"reason", r.reason}});
@@ -594,6 +607,8 @@ class Trial {
 
   std::vector<LinkTarget> links_;
   std::vector<double> voltages_;
+  std::vector<plant::VoltageProfile> profiles_;   // physics(): each driven joint's voltage over the step
+  bool continuous_output_ = sc_.rakshit2020.controller.voltage_output == scenario::rakshit2020::VoltageOutput::kContinuous;
   std::vector<MovementRow> rows_;
   kernel::EventGroup stage_events_{sim_};
   int intended_ = 0;

@@ -100,6 +100,18 @@ inline constexpr std::array<EnumChoice<DecayMode>, 2> kDecayChoices{{
     {DecayMode::kPerCrossing, "per_crossing", "the speed drops by exp(-lambda dT) only at each reversal, constant in between"},
 }};
 
+// How the controller's voltage reaches the motors (arm::VoltageHold, models/arm/arm_plant.hpp).
+enum class VoltageOutput { kContinuous, kSampled };
+inline constexpr std::array<EnumChoice<VoltageOutput>, 2> kVoltageOutputChoices{{
+    {VoltageOutput::kContinuous, "continuous",
+     "eq. (11) handed to the motors as the function of time it is, s v0 exp(-lambda (t - t0)) (the motor's CVODE integrates it "
+     "exactly, without restarting at every tick), a reversal or pause taking effect at the next plant.communication_step; the stop "
+     "test stays at the control ticks (default)"},
+    {VoltageOutput::kSampled, "sampled",
+     "a digital controller's DAC: the voltage of each control tick held over controller.control_period (a staircase; every tick "
+     "restarts the motor's solver)"},
+}};
+
 struct ControllerConfig {
   ControlStrategy strategy = ControlStrategy::kP300Reversal;
   double v0 = 4.0;                 // V
@@ -112,6 +124,7 @@ struct ControllerConfig {
   double errp_voltage = 2.0;       // V
   double errp_offset = 5.0;        // deg
   double control_period = 0.01;    // s
+  VoltageOutput voltage_output = VoltageOutput::kContinuous;
   bool operator==(const ControllerConfig&) const = default;
 };
 
@@ -133,7 +146,13 @@ void visit_fields(V& v, ControllerConfig& c) {
   v.number("errp_voltage", c.errp_voltage, {.unit = "V", .min = 0, .min_exclusive = true, .max = 24, .doc = "Constant armature voltage of the MI+ErrP baseline (Section VII: a moderate speed)"});
   v.number("errp_offset", c.errp_offset, {.unit = "deg", .min = 0, .max = 45, .doc = "Fixed corrective turn back after the ErrP (their ref. [14])"});
   v.number("control_period", c.control_period,
-           {.unit = "s", .min = 1e-4, .max = 1, .doc = "The controller's output is updated at this period and held in between (zero-order hold)"});
+           {.unit = "s", .min = 1e-4, .max = 1,
+            .doc = "The controller runs at this period (its stop tests, the person's perception and the movement samples); its voltage is "
+                   "held in between unless voltage_output is continuous"});
+  v.enumeration("voltage_output", c.voltage_output,
+                {.choices = kVoltageOutputChoices,
+                 .doc = "How the proposed controller's eq. (11) voltage reaches the motors (the baselines' voltages are piecewise constant "
+                        "either way)"});
 }
 
 // ---- online decoding ------------------------------------------------------------------------

@@ -9,10 +9,12 @@
 // voltage_v() of that link.
 //
 // Voltage sign: positive = clockwise = increasing joint angle (rotation.hpp).
+#include <optional>
 #include <span>
 #include <variant>
 
 #include "models/control/controller.hpp"
+#include "models/plant/voltage_profile.hpp"
 #include "models/control/rotation.hpp"
 
 namespace bcisim::control {
@@ -38,6 +40,17 @@ class LinkController : public Controller<LinkCommand> {
 
   // Armature voltage to hold over [t_s, t_s + h], V.
   virtual double voltage_v(double t_s, double measured_angle_rad) = 0;
+
+  // The command as the function of time it is, for a run that hands it to the motors at every
+  // communication step instead of holding each tick's value over the control period (scenario
+  // key controller.voltage_output: continuous): the function (plant::VoltageProfile) that gives
+  // the voltage this controller commands at t_s and after, until a decision arrives or a tick
+  // stops it. It changes at every discontinuity (motion start, reversal, the start and end of a
+  // pause). Empty (the default) when there is no such function now: before the motion, after
+  // the stop, or a controller whose voltage is piecewise constant anyway, which the ticks'
+  // staircase then renders exactly. A pure query: the stop and time-out tests stay in
+  // voltage_v() at the ticks.
+  virtual std::optional<plant::VoltageProfile> continuous_voltage(double /*t_s*/) const { return std::nullopt; }
 
   // The hooks, one per decision (public so that a strategy's unit tests can call them directly).
   virtual void on_mi_direction(double t_s, Rotation r) = 0;

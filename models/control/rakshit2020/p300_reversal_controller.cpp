@@ -99,4 +99,12 @@ double P300ReversalController::voltage_v(double t_s, double /*measured_angle_rad
   return sign(direction_) * speed;
 }
 
+std::optional<plant::VoltageProfile> P300ReversalController::continuous_voltage(double t_s) const {
+  if (phase_ != Phase::kMoving || t_s < t0_s_) return std::nullopt;
+  if (t_s < pause_until_s_) return plant::VoltageProfile::constant(0.0);
+  const double s = sign(direction_);
+  if (params_.decay == DecayMode::kContinuous) return plant::VoltageProfile{s * params_.v0_v, params_.lambda_per_s, t0_s_};  // eq. (11)
+  return plant::VoltageProfile::constant(s * segment_speed_v_);
+}
+
 }  // namespace bcisim::control

@@ -75,6 +75,9 @@ class P300ReversalController final : public LinkController {
   void on_mi_direction(double t_s, Rotation r) override;
   void on_p300(double t_s) override;
   double voltage_v(double t_s, double measured_angle_rad) override;
+  // While moving: eq. (11), s v0 exp(-lambda (t - t0)) (decay: per_crossing, the piece's
+  // constant speed); 0 in a pause.
+  std::optional<plant::VoltageProfile> continuous_voltage(double t_s) const override;
   bool finished() const override { return phase_ == Phase::kFinished; }
 
   const P300ReversalParams& params() const { return params_; }
