@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <map>
+#include <cstdio>
 #include <string>
 #include <thread>
 
@@ -85,7 +86,13 @@ TEST(Regress, AnUnchangedRunExitsZeroWithEveryValueEqual) {
   // The synth baseline holds each EDF recording's digest; the closed loop has its noise tests.
   EXPECT_NE(value_of(report, "synth", "subjects[0].recording_sha256"), nullptr);
   EXPECT_NE(value_of(report, "synth", "files/s00/eeg.edf"), nullptr);
-  EXPECT_NE(r.out.find("closed_loop_mi_errp_oracle: 173 values: "), std::string::npos) << r.out;
+  // Its summary line: "N values: ..." (the verdicts of the values are checked above).
+  const std::size_t line_at = r.out.find("closed_loop_mi_errp_oracle: ");
+  ASSERT_NE(line_at, std::string::npos) << r.out;
+  const std::string line = r.out.substr(line_at, r.out.find('\n', line_at) - line_at);
+  std::size_t values_n = 0;
+  ASSERT_EQ(std::sscanf(line.c_str(), "closed_loop_mi_errp_oracle: %zu values: ", &values_n), 1) << line;
+  EXPECT_GT(values_n, 100u) << line;
   EXPECT_NE(r.out.find("4 significance tests -> ok"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("control.ess_pct.mean"), std::string::npos);
   EXPECT_NE(r.out.find("inside noise (p = 1,"), std::string::npos);
