@@ -875,7 +875,7 @@ def merge(cpp_path, py_path):
         nan = float("nan")
         g = (lambda k: b.get(k, nan)) if b else (lambda k: nan)
         notes.append("4: bcisim: run::run_closed_loop on rakshit2020_proposed.yaml, 1 subject, 1 trial, link 2, online.source=reference "
-                     "(CCA + LDA, CSP + LDA, waveform + shrinkage LDA), arm.kind=none (row 4; the ODE Jaco in row 4'); motor at 1 ms steps, V per 10 ms.")
+                     "(CCA + LDA, CSP + LDA, waveform + shrinkage LDA), arm.kind=none (row 4; the ODE Jaco in row 4'), controller.voltage_output=sampled; motor at 1 ms steps, V per 10 ms as in Python.")
         notes.append("4: what each trial did: bcisim %.0f movement(s), motor driven %.2f s, %.0f reversal(s); Python %d movement(s), driven %.2f s, "
                      "%d reversal(s), %d decisions, motor integrated %.1f s (solve_ivp LSODA per 10 ms tick, %.1f steps per tick); "
                      "Python's decoder calibration took %.1f s, untimed."

@@ -76,8 +76,8 @@ void visit_fields(V& v, PlantConfig& c) {
   v.section("solver", c.solver, {.doc = "CVODE (BDF, dense linear solver) settings."});
   v.number("communication_step", c.communication_step,
            {.unit = "s", .min = 1e-6, .max = 1,
-            .doc = "h, the step over which the motor advances with its input held (zero-order "
-                   "hold)"});
+            .doc = "h, the step over which the motor advances with its input held (zero-order hold) or given as a known "
+                   "function of time (eq. (11) with controller.voltage_output: continuous), and the arm's coupling step"});
 }
 
 }  // namespace bcisim::scenario

@@ -220,8 +220,8 @@ std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s, std::s
     ode_->set_target_rad(d.joint, d.drive.state().angle_rad / d.gear.ratio);
   }
   // Braked and held joints keep the targets they were given (their lock angles).
-  std::vector<double> q_before;
-  q_before.reserve(moving_joints_.size());
+  std::vector<double>& q_before = q_before_;   // a member: no allocation per step
+  q_before.clear();
   for (std::size_t j : moving_joints_) q_before.push_back(ode_->position_rad(j));
   if (auto why = ode_->step(h)) return *why + " at t = " + format_seconds(t_b_s);
 

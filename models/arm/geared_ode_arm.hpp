@@ -158,6 +158,7 @@ class GearedOdeArm final : public ArmPlant {
   bool relock_pending_ = false;            // relock() before the next step
   OdeArticulatedArm::Options ode_options_;  // as built by create() (locked_joints: the held ones)
   double potential_offset_j_ = 0.0;        // potential of bodies welded to the base by relock(), J
+  std::vector<double> q_before_;           // step(): the joint angles at the step's start
   bool failed_ = false;
   std::string failure_reason_;
 };

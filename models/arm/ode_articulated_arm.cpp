@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <type_traits>
 
 namespace bcisim::arm {
 
@@ -47,13 +48,8 @@ double path_length_m(const RobotDescription& robot, std::size_t link, std::size_
   return length;
 }
 
-// The state dWorldStep changes, kept to undo a step that diverged.
-struct BodySnapshot {
-  std::array<dReal, 3> position{};
-  std::array<dReal, 4> quaternion{};
-  std::array<dReal, 3> linear_velocity{};
-  std::array<dReal, 3> angular_velocity{};
-};
+using BodySnapshot = OdeArticulatedArm::BodySnapshot;
+static_assert(std::is_same_v<dReal, double>, "ODE built in double precision");
 
 BodySnapshot snapshot(dBodyID b) {
   BodySnapshot s;
@@ -384,8 +380,8 @@ double OdeArticulatedArm::inertia_bound_kg_m2(std::size_t joint) const {
 
 std::optional<std::string> OdeArticulatedArm::step(double h_s) {
   if (!(h_s > 0.0) || !std::isfinite(h_s)) return std::string("ODE step length must be > 0");
-  std::vector<BodySnapshot> before;
-  before.reserve(bodies_.size());
+  std::vector<BodySnapshot>& before = step_snapshots_;   // members: no allocation per step
+  before.clear();
   for (const Body& b : bodies_) before.push_back(snapshot(b.handle.get()));
   auto undo = [&] {
     for (std::size_t k = 0; k < bodies_.size(); ++k) restore(bodies_[k].handle.get(), before[k]);
@@ -411,14 +407,8 @@ std::optional<std::string> OdeArticulatedArm::step(double h_s) {
     return std::string("dWorldStep failed (out of memory)");
   }
 
-  struct Reading {
-    double ode_angle_rad;
-    double position_rad;
-    double rate_rad_s;
-    double torque_n_m;
-  };
-  std::vector<Reading> readings;
-  readings.reserve(hinges_.size());
+  std::vector<Reading>& readings = step_readings_;
+  readings.clear();
   bool finite = true;
   for (const Body& b : bodies_) {
     const dBodyID id = b.handle.get();

@@ -45,6 +45,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -112,6 +113,14 @@ class OdeArticulatedArm {
   // Not for a locked joint (std::logic_error).
   double inertia_bound_kg_m2(std::size_t joint) const;
   bool locked(std::size_t joint) const { return locked_[joint]; }
+
+  // The state dWorldStep changes, kept to undo a step that diverged (step()).
+  struct BodySnapshot {
+    std::array<double, 3> position{};
+    std::array<double, 4> quaternion{};
+    std::array<double, 3> linear_velocity{};
+    std::array<double, 3> angular_velocity{};
+  };
 
   double kinetic_energy_j() const;
   double potential_energy_j() const;   // Σ m g z_com
@@ -189,6 +198,15 @@ class OdeArticulatedArm {
   OdeWorldHandle world_;
   std::vector<Body> bodies_;
   std::vector<Hinge> hinges_;
+  // step()'s working space, kept so that a step allocates nothing (tests/arm/allocation_test.cpp).
+  struct Reading {
+    double ode_angle_rad;
+    double position_rad;
+    double rate_rad_s;
+    double torque_n_m;
+  };
+  std::vector<BodySnapshot> step_snapshots_;
+  std::vector<Reading> step_readings_;
 };
 
 }  // namespace bcisim::arm

@@ -13,3 +13,12 @@ bcisim_test(arm_tests
     caremeal_arm_test.cpp
     bhattacharyya_2dof_arm_test.cpp
   LIBS bcisim_arm bcisim_control bcisim_control_ha2021 bcisim_bhattacharyya)
+
+# allocation_tests: the physics inner loop allocates nothing (a counting C allocator for this
+# binary alone: it would count every other test's allocations too). Not under the sanitizers,
+# which bring their own allocator (issue 17's sanitizer build is to set BCISIM_SANITIZE).
+if(NOT BCISIM_SANITIZE)
+  bcisim_test(allocation_tests
+    SOURCES allocation_test.cpp
+    LIBS bcisim_arm)
+endif()

@@ -39,7 +39,9 @@
 //  4. BM_VsPy_ClosedLoopMotorOnly: run::run_closed_loop on scenarios/rakshit2020_proposed.yaml,
 //     one subject, one trial, link 2, `arm.kind=none` (the CVODE motors alone, as the Python loop)
 //     and `online.source=reference` (CCA + LDA, CSP + LDA, ERP waveform + shrinkage LDA: the
-//     decoders the Python loop has). Python: the same loop written once with the pieces above
+//     decoders the Python loop has), with `controller.voltage_output=sampled`: eq. (11) held per
+//     10 ms tick, as the Python loop integrates it (bcisim's default hands the motor eq. (11) as
+//     its function, which is cheaper; not the same work). Python: the same loop written once with the pieces above
 //     (EEG chunk per 0.1 s hop through simulate_raw + add_noise, a decision per hop, the motor by
 //     solve_ivp per 10 ms; again with the numpy EEG). BM_VsPy_ClosedLoopOdeArm is the same loop on the ODE Jaco (the
 //     scenario's arm), which the Python loop does not have: more work on bcisim's side. Calibration
@@ -358,11 +360,11 @@ void bench_loop(benchmark::State& state, const scenario::Scenario& sc) {
 }
 
 void BM_VsPy_ClosedLoopMotorOnly(benchmark::State& state) {
-  static const scenario::Scenario sc = load_proposed({"arm.kind=none", "online.source=reference"});
+  static const scenario::Scenario sc = load_proposed({"arm.kind=none", "online.source=reference", "controller.voltage_output=sampled"});
   bench_loop(state, sc);
 }
 void BM_VsPy_ClosedLoopOdeArm(benchmark::State& state) {
-  static const scenario::Scenario sc = load_proposed({"online.source=reference"});
+  static const scenario::Scenario sc = load_proposed({"online.source=reference", "controller.voltage_output=sampled"});
   bench_loop(state, sc);
 }
 BENCHMARK(BM_VsPy_ClosedLoopMotorOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
