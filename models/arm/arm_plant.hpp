@@ -72,6 +72,16 @@ struct JointLimitReport {
   bool effort_limit_exceeded() const { return effort_limit_exceeded_steps > 0; }
 };
 
+// How advance_to() holds a joint's constant voltage over the interval (a profile that is a
+// function of time is that function either way).
+//   kZeroOrder  held: a DAC's staircase. A new value is a jump, and the motor's solver restarts.
+//   kRamp       a causal first-order hold: the voltage ramps from the joint's previous value to
+//               this one, reached at t_end_s, so a feedback command that moves a little at every
+//               step (the meal cycle's joint servo) keeps the motor's BDF history; it arrives
+//               half a step later on average than held. A joint at its first step, or braked or
+//               released since its previous one, is held (there is nothing to ramp from).
+enum class VoltageHold { kZeroOrder, kRamp };
+
 class ArmPlant {
  public:
   virtual ~ArmPlant() = default;
@@ -90,12 +100,15 @@ class ArmPlant {
   // at time_s() (a restart). Intervals longer than the communication step h are split into equal
   // internal steps of at most h. t_end_s == time_s() is a no-op; t_end_s < time_s(), a wrong
   // number of voltages or a non-finite one fail.
-  virtual StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages) = 0;
-  // Constant voltages (V) held over the interval (a zero-order hold).
-  StepResult advance_to(double t_end_s, std::span<const double> voltages_v) {
+  virtual StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages, VoltageHold hold) = 0;
+  StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages) {
+    return advance_to(t_end_s, voltages, VoltageHold::kZeroOrder);
+  }
+  // Constant voltages (V), held (or ramped, VoltageHold) over the interval.
+  StepResult advance_to(double t_end_s, std::span<const double> voltages_v, VoltageHold hold = VoltageHold::kZeroOrder) {
     constant_voltages_.resize(voltages_v.size());
     for (std::size_t i = 0; i < voltages_v.size(); ++i) constant_voltages_[i] = VoltageProfile::constant(voltages_v[i]);
-    return advance_to(t_end_s, std::span<const VoltageProfile>(constant_voltages_));
+    return advance_to(t_end_s, std::span<const VoltageProfile>(constant_voltages_), hold);
   }
   virtual double time_s() const = 0;
 

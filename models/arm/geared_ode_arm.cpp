@@ -158,13 +158,21 @@ StepResult GearedOdeArm::fail(std::string why) {
   return StepResult::failure(failure_reason_, t_s_);
 }
 
-StepResult GearedOdeArm::advance_to(double t_end_s, std::span<const VoltageProfile> voltages) {
+StepResult GearedOdeArm::advance_to(double t_end_s, std::span<const VoltageProfile> voltages, VoltageHold hold) {
   if (failed_) return StepResult::failure(failure_reason_, t_s_);
   if (auto why = check_advance_inputs(t_s_, t_end_s, voltages, driven_.size())) return fail(*why);
   if (t_end_s == t_s_) return StepResult::success(t_s_);
-  if (auto why = for_each_internal_step(t_s_, t_end_s, h_s_, [&](double t_a, double t_b) { return step(t_a, t_b, voltages); })) {
-    return fail(*why);
-  }
+  const double t0 = t_s_;
+  const bool ramp = hold == VoltageHold::kRamp;
+  ramp_from_.resize(driven_.size());
+  step_voltages_.resize(driven_.size());
+  for (std::size_t i = 0; i < driven_.size(); ++i) ramp_from_[i] = driven_[i].last_command;
+  auto one_step = [&](double t_a, double t_b) {
+    for (std::size_t i = 0; i < driven_.size(); ++i)
+      step_voltages_[i] = step_voltage(ramp && driven_[i].ramp_ready, ramp_from_[i], voltages[i], t0, t_end_s, t_b);
+    return step(t_a, t_b, step_voltages_, hold);
+  };
+  if (auto why = for_each_internal_step(t_s_, t_end_s, h_s_, one_step)) return fail(*why);
   return StepResult::success(t_s_);
 }
 
@@ -177,7 +185,7 @@ bool GearedOdeArm::moving_joints_at_rest() const {
                      [this](std::size_t j) { return std::abs(ode_->rate_rad_s(j)) <= kRestRateRadS; });
 }
 
-std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s, std::span<const VoltageProfile> voltages) {
+std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s, std::span<const VoltageProfile> voltages, VoltageHold hold) {
   // Not stepping what does not move: with every driven joint braked (the others are held) and
   // the arm come to rest, every servo target is constant and the bodies stay where they are, so
   // the step would change nothing but round-off; the time just passes. Releasing a brake
@@ -207,7 +215,8 @@ std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s, std::s
     // at every step: they are held to first order (a ramp from the previous step's values), so
     // the motor's BDF history survives the step; a change of the caller's voltage is a real
     // jump and is held to zero order (CVODE restarts there). See plant::DcMotor::advance_to_ramped.
-    const bool ramp = d.ramp_ready && command == d.last_command;
+    const bool ramp = d.ramp_ready && (command == d.last_command ||
+                                       (hold == VoltageHold::kRamp && command.is_constant() && d.last_command.is_constant()));
     const StepResult r = ramp ? d.drive.advance_to_ramped(t_b_s, volts, load, extra) : d.drive.advance_to(t_b_s, volts, load, extra);
     d.last_command = command;
     d.ramp_ready = true;

@@ -31,7 +31,9 @@
 //     voltage is a real jump: zero-order, restart. A caller's voltage that is a known function of
 //     time (plant::VoltageProfile, eq. (11)'s exponential) goes to the motor as that function,
 //     added to the ramped compensation voltage, and is smooth while the profile is unchanged.
-//     (Speed: tests/bench/bench_closed_loop.)
+//     With VoltageHold::kRamp a caller's constant voltage that changes is ramped too, from the
+//     previous step's (a causal first-order hold, for a feedback controller that moves it at every
+//     step). (Speed: tests/bench/bench_closed_loop, bench_ha2021_meal.)
 //  6. Not stepping what does not move (issue 16). The joints that are not driven are welded in
 //     the ODE arm (OdeArticulatedArm::Options::locked_joints), and so are the braked ones once
 //     the arm is at rest (every joint's rate below 1e-6 rad/s after a step): a brake engaging
@@ -82,7 +84,7 @@ class GearedOdeArm final : public ArmPlant {
   double gear_ratio() const override { return gear_.ratio; }
   double joint_gear_ratio(std::size_t i) const override { return driven_[i].gear.ratio; }
   using ArmPlant::advance_to;
-  StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages) override;
+  StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages, VoltageHold hold) override;
   double time_s() const override { return t_s_; }
   double link_angle_rad(std::size_t i) const override;
   double link_speed_rad_s(std::size_t i) const override;
@@ -127,7 +129,7 @@ class GearedOdeArm final : public ArmPlant {
   };
 
   GearedOdeArm() = default;
-  std::optional<std::string> step(double t_a_s, double t_b_s, std::span<const VoltageProfile> voltages);
+  std::optional<std::string> step(double t_a_s, double t_b_s, std::span<const VoltageProfile> voltages, VoltageHold hold);
   bool all_braked() const;
   bool moving_joints_at_rest() const;
   std::optional<std::string> relock();   // rebuilds ode_ with the held and braked joints welded
@@ -159,6 +161,8 @@ class GearedOdeArm final : public ArmPlant {
   OdeArticulatedArm::Options ode_options_;  // as built by create() (locked_joints: the held ones)
   double potential_offset_j_ = 0.0;        // potential of bodies welded to the base by relock(), J
   std::vector<double> q_before_;           // step(): the joint angles at the step's start
+  std::vector<VoltageProfile> ramp_from_;       // advance_to(): each joint's voltage at the interval's start
+  std::vector<VoltageProfile> step_voltages_;   // advance_to(): the voltages of one internal step
   bool failed_ = false;
   std::string failure_reason_;
 };

@@ -20,6 +20,13 @@ double internal_step_end(double t0_s, double t_end_s, long k, long n) {
   return t0_s + (t_end_s - t0_s) * static_cast<double>(k) / static_cast<double>(n);
 }
 
+VoltageProfile step_voltage(bool ramp, const VoltageProfile& previous, const VoltageProfile& target, double t0_s,
+                            double t_end_s, double t_b_s) {
+  if (!ramp || !previous.is_constant() || !target.is_constant() || t_b_s >= t_end_s) return target;
+  const double u = (t_b_s - t0_s) / (t_end_s - t0_s);
+  return VoltageProfile::constant(previous.amplitude_v + (target.amplitude_v - previous.amplitude_v) * u);
+}
+
 std::optional<std::string> check_advance_inputs(double t_s, double t_end_s,
                                                 std::span<const VoltageProfile> voltages,
                                                 std::size_t driven_joint_count) {

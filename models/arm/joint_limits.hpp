@@ -39,6 +39,13 @@ std::optional<std::string> for_each_internal_step(double& t_s, double t_end_s, d
   return std::nullopt;
 }
 
+// The voltage a driven joint gets for the internal step ending at t_b_s of advance_to() over
+// [t0_s, t_end_s]: the caller's, or with VoltageHold::kRamp (ramp true) and both ends constant
+// the point at t_b_s of the ramp from `previous` (at t0_s) to it (at t_end_s), computed from the
+// times, never accumulated, and the caller's exactly at t_end_s.
+VoltageProfile step_voltage(bool ramp, const VoltageProfile& previous, const VoltageProfile& target, double t0_s,
+                            double t_end_s, double t_b_s);
+
 // Why the inputs of advance_to() are unusable, or nothing.
 std::optional<std::string> check_advance_inputs(double t_s, double t_end_s,
                                                 std::span<const VoltageProfile> voltages,

@@ -64,7 +64,7 @@ OrError<std::unique_ptr<MotorOnlyArm>> MotorOnlyArm::create(const ArmOptions& op
                              " is not finite and strictly inside its limits");
     arm->driven_.push_back(Driven{name, drive.gear_ratio,
                                   MotorDrive(drive.motor, options.solver, drive.gear_ratio * q0, 0.0),
-                                  lower, upper, speed_limit, {}});
+                                  lower, upper, speed_limit, {}, {}, false});
   }
   return Result::success(std::move(arm));
 }
@@ -75,19 +75,35 @@ StepResult MotorOnlyArm::fail(std::string why) {
   return StepResult::failure(failure_reason_, t_s_);
 }
 
-StepResult MotorOnlyArm::advance_to(double t_end_s, std::span<const VoltageProfile> voltages) {
+StepResult MotorOnlyArm::advance_to(double t_end_s, std::span<const VoltageProfile> voltages, VoltageHold hold) {
   if (failed_) return StepResult::failure(failure_reason_, t_s_);
   if (auto why = check_advance_inputs(t_s_, t_end_s, voltages, driven_.size()))
     return fail(*why);
   if (t_end_s == t_s_) return StepResult::success(t_s_);
+  const double t0 = t_s_;
+  ramp_from_.resize(driven_.size());
+  for (std::size_t i = 0; i < driven_.size(); ++i) ramp_from_[i] = driven_[i].last_command;
   auto step = [&](double t_a, double t_b) -> std::optional<std::string> {
     for (std::size_t i = 0; i < driven_.size(); ++i) {
       Driven& d = driven_[i];
       const double q_a = link_angle_rad(i);
       // No arm: nothing loads the motor (τ_load = 0), nothing pulls it down. The motor sees the
-      // caller's function of time; the same one as at the previous step is no jump (DcMotor).
-      const VoltageProfile& v = voltages[i];
-      const StepResult r = v.is_constant() ? d.drive.advance_to(t_b, v.amplitude_v, 0.0) : d.drive.advance_to(t_b, 0.0, 0.0, v);
+      // caller's function of time; the same one as at the previous step is no jump (DcMotor). A
+      // constant ramped from the previous step's (VoltageHold::kRamp) keeps the BDF history too.
+      const bool ramp = hold == VoltageHold::kRamp && d.ramp_ready && !d.drive.braked();
+      const VoltageProfile v = step_voltage(ramp, ramp_from_[i], voltages[i], t0, t_end_s, t_b);
+      StepResult r = StepResult::success(t_b);
+      if (!v.is_constant()) {
+        r = d.drive.advance_to(t_b, 0.0, 0.0, v);
+      } else if (ramp && d.last_command.is_constant()) {
+        r = d.drive.advance_to_ramped(t_b, v.amplitude_v, 0.0);
+      } else {
+        r = d.drive.advance_to(t_b, v.amplitude_v, 0.0);
+      }
+      if (!d.drive.braked()) {
+        d.last_command = v;
+        d.ramp_ready = true;
+      }
       if (!r) return "driven joint " + d.name + ": motor: " + r.reason;
       note_speed(d.report, link_speed_rad_s(i), d.speed_limit_rad_s);
       if (auto why = position_limit_crossing(d.name, d.lower_rad, d.upper_rad, t_a, q_a, t_b, link_angle_rad(i))) return why;
@@ -112,7 +128,9 @@ plant::DcMotorState MotorOnlyArm::motor_state(std::size_t i) const {
 
 void MotorOnlyArm::set_braked(std::size_t i, bool braked) {
   if (failed_) return;
+  if (driven_[i].drive.braked() == braked) return;
   driven_[i].drive.set_braked(braked, t_s_);
+  driven_[i].ramp_ready = false;   // a released motor starts from rest with a held step
 }
 
 ArmEnergyAccount MotorOnlyArm::energy() const {

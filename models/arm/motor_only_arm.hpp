@@ -27,7 +27,7 @@ class MotorOnlyArm final : public ArmPlant {
   double gear_ratio() const override { return gear_ratio_; }
   double joint_gear_ratio(std::size_t i) const override { return driven_[i].gear_ratio; }
   using ArmPlant::advance_to;
-  StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages) override;
+  StepResult advance_to(double t_end_s, std::span<const VoltageProfile> voltages, VoltageHold hold) override;
   double time_s() const override { return t_s_; }
   double link_angle_rad(std::size_t i) const override;
   double link_speed_rad_s(std::size_t i) const override;
@@ -50,6 +50,8 @@ class MotorOnlyArm final : public ArmPlant {
     double upper_rad;
     double speed_limit_rad_s;
     JointLimitReport report;
+    VoltageProfile last_command;   // the caller's voltage of the previous step
+    bool ramp_ready = false;       // the motor ran the previous step (not braked or released since)
   };
 
   MotorOnlyArm() = default;
@@ -59,6 +61,7 @@ class MotorOnlyArm final : public ArmPlant {
   double h_s_ = 1e-3;
   double t_s_ = 0.0;
   std::vector<Driven> driven_;
+  std::vector<VoltageProfile> ramp_from_;   // advance_to(): each joint's voltage at the interval's start
   bool failed_ = false;
   std::string failure_reason_;
 };

@@ -114,6 +114,36 @@ TEST(CaremealArm, ResidualErrorComesFromTheGearsBackDrivingLoss) {
   EXPECT_LT(without.max_error_after_settle_rad, 0.05 * with_loss.max_error_after_settle_rad);
 }
 
+// VoltageHold::kRamp (the meal loop's meal.voltage_hold: ramp): the servo's voltages, new at every
+// 1 ms tick, ramped from the previous tick's instead of held. The moves are the same to a few
+// thousandths of a degree (the command arrives half a tick later on average in a 2.4 Hz loop) and
+// the motors' CVODE, no longer restarted at every tick, takes far fewer steps.
+TEST(CaremealArm, RampedServoVoltagesKeepTheMovesAtFewerSolverSteps) {
+  const auto rice = caremeal::joint_angles(caremeal::kGrabFood[0], caremeal::kSpoonHome);
+  MotionOptions ramped_options = settling();
+  ramped_options.hold = VoltageHold::kRamp;
+  auto held = make_motion(settling());
+  auto ramped = make_motion(ramped_options);
+  ASSERT_TRUE(held && ramped);
+  const MoveReport a = held->move_to("grab home -> rice, held", rice);
+  const MoveReport b = ramped->move_to("grab home -> rice, ramped", rice);
+  print(a);
+  print(b);
+  ASSERT_TRUE(a.ok() && b.ok());
+  long steps_held = 0, steps_ramped = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < caremeal::kJointCount; ++i) {
+    steps_held += held->arm().motor_solver_stats(i).steps;
+    steps_ramped += ramped->arm().motor_solver_stats(i).steps;
+    worst = std::max(worst, std::abs(held->arm().link_angle_rad(i) - ramped->arm().link_angle_rad(i)));
+  }
+  std::printf("CVODE steps, seven motors: held %ld, ramped %ld; largest final angle difference %.3g deg\n", steps_held, steps_ramped,
+              worst * kRadToDeg);
+  EXPECT_LT(worst * kRadToDeg, 0.005);
+  EXPECT_LT(std::abs(b.max_tracking_error_rad - a.max_tracking_error_rad) * kRadToDeg, 0.005);
+  EXPECT_LT(steps_ramped, steps_held / 2);
+}
+
 // The energy account over one feeding movement closes as the Jaco's does: electrical input =
 // motor stored change + copper (R_a i²) + motor friction (B_m ω²) + gear losses + change of the
 // arms' mechanical energy + what held joints absorb (none here), within 1 % of the input.

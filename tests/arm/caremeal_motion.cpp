@@ -69,7 +69,7 @@ CaremealMotion::TickOutcome CaremealMotion::tick(const control::JointReference& 
   }
   control::TrackingTick info;
   if (auto why = controller_.voltages(reference, angles, speeds, volts, &info)) return {*why};
-  const StepResult r = arm_->advance_to(seconds_at(tick_ + 1), volts);
+  const StepResult r = arm_->advance_to(seconds_at(tick_ + 1), volts, options_.hold);
   if (!r) return {r.reason};
   ++tick_;
   if (options_.record_angles) recorded_angles_.push_back(measured_angles());

@@ -30,6 +30,7 @@ struct MotionOptions {
   double reach_tolerance_rad = 0.1 * kernel::kDegToRad;   // "reached": every joint within it
   control::ServoDesign servo{15.0, 1.0, caremeal::kRatedVoltageV};
   bool record_angles = false;     // keep every tick's link angles (determinism tests)
+  VoltageHold hold = VoltageHold::kZeroOrder;   // how each tick's voltages reach the motors
 };
 
 struct MoveReport {

@@ -72,8 +72,10 @@ BENCHMARK(BM_MealCycleOracle)->Unit(benchmark::kMillisecond);
 
 constexpr double kPartSeconds = 10.0;  // simulated seconds per iteration of the part benchmarks
 
+// Arg 0: the shipped ramp (meal.voltage_hold: ramp); 1: the voltages held (zero_order).
 void BM_MealPhysics(benchmark::State& state) {
   const auto& sc = real_scenario();
+  const arm::VoltageHold hold = state.range(0) == 0 ? arm::VoltageHold::kRamp : arm::VoltageHold::kZeroOrder;
   arm::ArmOptions o = arm::caremeal::arm_options();
   o.communication_step_s = sc.plant.communication_step;
   std::string error;
@@ -92,14 +94,14 @@ void BM_MealPhysics(benchmark::State& state) {
     for (int k = 0; k < steps; ++k) {
       for (std::size_t i = 0; i < q.size(); ++i) q[i] = arm->link_angle_rad(i);
       controller.control(k * h, q, v);
-      arm->advance_to((k + 1) * h, v);
+      arm->advance_to((k + 1) * h, v, hold);
     }
     benchmark::DoNotOptimize(controller.take_events());
     sim_s += kPartSeconds;
   }
   state.counters["rtf"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_MealPhysics)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MealPhysics)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_MealEeg(benchmark::State& state) {
   const auto& sc = real_scenario();

@@ -291,7 +291,7 @@ class MealTrial {
   // ---- physics, control, rows ---------------------------------------------------------------
   void physics() {
     if (failed_) return;
-    const plant::StepResult r = arm_->advance_to(now_s(), voltages_);
+    const plant::StepResult r = arm_->advance_to(now_s(), voltages_, voltage_hold_);
     if (!r.ok) fail("arm: " + r.reason);
   }
 
@@ -357,6 +357,7 @@ class MealTrial {
   Time h_, hop_, window_, trace_every_, waiting_since_;
   Eigen::MatrixXd block_;
   std::vector<double> voltages_;
+  arm::VoltageHold voltage_hold_ = sc_.ha2021.meal.voltage_hold == "zero_order" ? arm::VoltageHold::kZeroOrder : arm::VoltageHold::kRamp;
   kernel::EventGroup stage_events_{sim_};
   std::size_t offered_blinks_ = 0;
   MealSession session_;

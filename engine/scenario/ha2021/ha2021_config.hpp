@@ -199,6 +199,7 @@ void visit_fields(V& v, OfflineConfig& c) {
 // ---- The online meal (`ha2021/meal`, Section 3.2) -------------------------------------------------
 
 inline constexpr std::array<std::string_view, 2> kFoodChoiceChoices{"random", "in_turn"};
+inline constexpr std::array<std::string_view, 2> kVoltageHoldChoices{"ramp", "zero_order"};
 
 struct MealConfig {
   std::int64_t meals = 5;
@@ -218,6 +219,7 @@ struct MealConfig {
   double speed_fraction = 0.5;
   double settle = 0.3;
   double meal_time_limit = 180.0;
+  std::string voltage_hold = "ramp";
   bool operator==(const MealConfig&) const = default;
 };
 
@@ -253,6 +255,11 @@ void visit_fields(V& v, MealConfig& c) {
   v.number("settle", c.settle, {.unit = "s", .min = 0, .max = 10, .doc = "Each move's goal is held this long before the next move"});
   v.number("meal_time_limit", c.meal_time_limit,
            {.unit = "s", .min = 1, .max = 36000, .doc = "A meal cycle not over after this long (from the system ready) is a failed meal"});
+  v.string("voltage_hold", c.voltage_hold,
+           {.choices = kVoltageHoldChoices,
+            .doc = "How the joint servo's voltages, new at every 1 ms tick, reach the motors: ramp, a causal first-order hold from the "
+                   "previous tick's (half a tick later on average; the motors' CVODE keeps its history), or zero_order, held (every tick "
+                   "restarts the seven motors' solvers, several times slower) (models/arm/arm_plant.hpp, VoltageHold)"});
 }
 
 struct OracleTwinConfig {
