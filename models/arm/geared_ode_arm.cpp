@@ -186,14 +186,15 @@ bool GearedOdeArm::moving_joints_at_rest() const {
 }
 
 std::optional<std::string> GearedOdeArm::step(double t_a_s, double t_b_s, std::span<const VoltageProfile> voltages, VoltageHold hold) {
-  // Not stepping what does not move: with every driven joint braked (the others are held) and
-  // the arm come to rest, every servo target is constant and the bodies stay where they are, so
-  // the step would change nothing but round-off; the time just passes. Releasing a brake
-  // resumes the stepping from this state.
+  // A brake changed while the arm was at rest: weld what is now braked, free what was released.
   if (relock_pending_) {
     relock_pending_ = false;
     if (auto why = relock()) return *why + " at t = " + format_seconds(t_a_s);
   }
+  // Not stepping what does not move: with every driven joint braked (the others are held) and
+  // the arm come to rest, every servo target is constant and the bodies stay where they are, so
+  // the step would change nothing but round-off; the time just passes. Releasing a brake
+  // resumes the stepping from this state.
   if (locked_at_rest_) return std::nullopt;
   const double h = t_b_s - t_a_s;
   // 1. Motors over [t_a, t_b] with the voltage and the reflected load of the last step held.
