@@ -56,9 +56,8 @@ double simulated_seconds(const run::ExperimentOutput& out) {
   return end;
 }
 
-void BM_ClosedLoopMovement(benchmark::State& state) {
-  const auto& sc = loop_scenario();
-  (void)decoders();  // calibrates and fills the cache before the timing
+// One closed-loop movement per iteration; the real-time factor over the simulated seconds.
+void time_movements(benchmark::State& state, const scenario::Scenario& sc) {
   double sim_s = 0.0;
   for (auto _ : state) {
     const auto out = run::run_closed_loop(sc);
@@ -68,6 +67,11 @@ void BM_ClosedLoopMovement(benchmark::State& state) {
   state.counters["rtf"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
   state.counters["sim_s_per_trial"] = sim_s / static_cast<double>(state.iterations());
 }
+
+void BM_ClosedLoopMovement(benchmark::State& state) {
+  (void)decoders();  // calibrates and fills the cache before the timing
+  time_movements(state, loop_scenario());
+}
 BENCHMARK(BM_ClosedLoopMovement)->Unit(benchmark::kMillisecond);
 
 // The same movement with the decoders' oracle twins at Table V's figures
@@ -76,14 +80,7 @@ BENCHMARK(BM_ClosedLoopMovement)->Unit(benchmark::kMillisecond);
 void BM_ClosedLoopMovementOracle(benchmark::State& state) {
   static const scenario::Scenario sc = scenario::load_scenario(std::string(BCISIM_SOURCE_DIR) + "/scenarios/rakshit2020_proposed_oracle.yaml",
                                                                {"subjects.count=1", "task.trials=1", "task.links=[\"2\"]"});
-  double sim_s = 0.0;
-  for (auto _ : state) {
-    const auto out = run::run_closed_loop(sc);
-    sim_s += simulated_seconds(out);
-    benchmark::DoNotOptimize(out.trials_csv.data());
-  }
-  state.counters["rtf"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
-  state.counters["sim_s_per_trial"] = sim_s / static_cast<double>(state.iterations());
+  time_movements(state, sc);
 }
 BENCHMARK(BM_ClosedLoopMovementOracle)->Unit(benchmark::kMillisecond);
 
