@@ -104,9 +104,12 @@ TEST(OutputSafety, SynthEvaluateSweepAndRegressRefuseAnUnrelatedFolderToo) {
 
 TEST(Interrupts, ASigtermStopsARunThatLeavesNothingAndSaysSo) {
   const fs::path dir = scratch("run");
-  const pid_t pid = start_bcisim({"run", kSource + "/scenarios/regression/closed_loop_proposed_oracle.yaml", "--out", (dir / "out").string()},
+  // Twenty subjects (about 10 s here at -j 2 since issue 16's physics; the regression scenario's
+  // three took 2.6 s, too close to the signal).
+  const pid_t pid = start_bcisim({"run", kSource + "/scenarios/regression/closed_loop_proposed_oracle.yaml", "--set", "subjects.count=20",
+                                  "--out", (dir / "out").string()},
                                  dir / "stdout", dir / "stderr");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // well inside its ~15 s
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // well inside its ~10 s
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   EXPECT_EQ(wait_for(pid), 143);
   const std::string err = slurp(dir / "stderr");
@@ -119,12 +122,17 @@ TEST(Interrupts, ASigtermStopsARunThatLeavesNothingAndSaysSo) {
 TEST(Interrupts, ASigtermToASweepStopsItsChildrenKeepsCompletePointsAndResumes) {
   const fs::path dir = scratch("sweep");
   const fs::path out = dir / "interrupted_sweep";
-  // Three closed loops of 8, 12 and 16 trials (about 0.3 s each here), two at a time: the sweep
-  // is still running when the signal comes.
+  // Three closed loops of 40, 60 and 80 trials (a few seconds each here), two at a time. The
+  // signal comes as soon as a child run is seen (polled), so the sweep is still running then
+  // however fast the machine; a fixed wait of 2 s outlived the whole sweep once issue 16 made the
+  // physics cheaper.
   const std::vector<std::string> args = {"sweep", kSource + "/scenarios/regression/closed_loop_mi_errp_oracle.yaml", "--grid",
-                                         "subjects.count=2,3,4", "--set", "task.trials=4", "--out", out.string(), "-j", "2"};
+                                         "subjects.count=10,15,20", "--set", "task.trials=4", "--out", out.string(), "-j", "2"};
   const pid_t pid = start_bcisim(args, dir / "stdout", dir / "stderr");
-  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (processes_with(out.string() + "/points") == 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));   // the children are under way
   ASSERT_GT(processes_with(out.string() + "/points"), 0) << "no child run was running";
   ASSERT_EQ(::kill(pid, SIGTERM), 0);  // the parent alone, as a scheduler does
   EXPECT_EQ(wait_for(pid), 143);
@@ -149,8 +157,9 @@ TEST(Interrupts, ASigtermToASweepStopsItsChildrenKeepsCompletePointsAndResumes) 
 TEST(Interrupts, ASigtermToRegressStopsItsRunsAndWritesNoReportOrBaseline) {
   const fs::path dir = scratch("regress");
   fs::copy(kSource + "/results/baselines", dir / "baselines", fs::copy_options::recursive);
+  // The decoders scenario (about 9 s): the closed loops are now too quick for the signal at 1.5 s.
   const pid_t pid = start_bcisim({"regress", kSource + "/scenarios/regression", "--baselines", (dir / "baselines").string(), "--only",
-                                  "closed_loop_proposed_oracle", "--out", (dir / "out").string(), "--update", "--reason", "x"},
+                                  "decoders", "--out", (dir / "out").string(), "--update", "--reason", "x"},
                                  dir / "stdout", dir / "stderr");
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
