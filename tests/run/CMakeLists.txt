@@ -1,5 +1,5 @@
 bcisim_test(run_tests
-  SOURCES sampled_metrics_test.cpp output_directory_test.cpp plant_step_test.cpp synth_test.cpp decoder_evaluation_test.cpp decoders_experiment_test.cpp closed_loop_test.cpp population_scale_test.cpp csv_digest_test.cpp parallel_test.cpp
+  SOURCES sampled_metrics_test.cpp output_directory_test.cpp plant_step_test.cpp synth_test.cpp decoder_evaluation_test.cpp decoders_experiment_test.cpp closed_loop_test.cpp population_scale_test.cpp csv_digest_test.cpp parallel_test.cpp calibration_cache_test.cpp
   LIBS bcisim_rakshit2020)
 
 # The bcisim executable end to end: determinism of whole runs, exit codes, no half-written output.

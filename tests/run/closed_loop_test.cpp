@@ -309,7 +309,7 @@ TEST(ClosedLoop, TheStrongestErrpDecoderRunsTheMiErrpLoop) {
   for (const auto& e : std::filesystem::directory_iterator(cache)) {
     names.push_back(e.path().filename().string().substr(0, e.path().filename().string().find("_s0")));
     std::ifstream in(e.path());
-    const auto j = nlohmann::json::parse(in);
+    const auto j = nlohmann::json::parse(in).at("content");  // the entry's content (calibration_cache.hpp)
     EXPECT_EQ(j["model"]["name"].get<std::string>(), "xdawn_erp");
     EXPECT_EQ(j["model"]["options"]["channels"].size(), 10u);
     EXPECT_DOUBLE_EQ(j["model"]["options"]["low_hz"].get<double>(), 1.0);
@@ -340,7 +340,7 @@ TEST(ClosedLoop, AChosenReferenceAndAccumulatedP300EvidenceRunTheLoop) {
   // The cached entry holds the evidence model, its threshold positive.
   for (const auto& e : std::filesystem::directory_iterator(cache)) {
     std::ifstream in(e.path());
-    const auto j = nlohmann::json::parse(in);
+    const auto j = nlohmann::json::parse(in).at("content");  // the entry's content (calibration_cache.hpp)
     ASSERT_TRUE(j.contains("erp_evidence"));
     EXPECT_GT(j["erp_evidence"]["threshold"].get<double>(), 0.0);
   }

@@ -197,8 +197,11 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
         (reference ? name + "-reference-" + chosen->key : strongest ? name + "-strongest" : name) + (accumulate ? "-accumulated" : "");
     std::unique_ptr<decoders::Decoder> decoder = make();
     const std::filesystem::path file = cache_dir.empty() ? std::filesystem::path{} : cache_file(cache_dir, sc, index, model);
+    // The entry is trusted only if it was made for this very key (read_cached checks it and its
+    // checksum, and reports on stderr what it refuses).
+    const std::string key = file.empty() ? std::string{} : cache_key(sc, index, model);
     if (!file.empty()) {
-      if (auto cached = read_cached(file)) {
+      if (auto cached = read_cached(file, key)) {
         try {
           decoder->load_json(cached->at("model"));
           if (erp) out.erp_threshold[family] = cached->at("erp_threshold").get<double>();
@@ -206,8 +209,11 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
           out.from_cache[family] = true;
           out.by_family[family] = std::move(decoder);
           continue;
-        } catch (const std::exception&) {
-          decoder = make();  // stale or foreign model: calibrate afresh
+        } catch (const std::exception& e) {
+          // Sound and for this key, yet the decoder refuses it: a decoder changed without a bump
+          // of kCalibrationCacheFormat. Calibrate afresh, and say so.
+          report_cache_fault(file, std::string("model does not load (") + e.what() + ")");
+          decoder = make();
         }
       }
     }
@@ -227,7 +233,7 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
       out.erp_evidence[family] = erp_evidence_model(*decoder, recording->session, pre, recording->fs_hz, sc.rakshit2020.online);
       entry["erp_evidence"] = out.erp_evidence[family].to_json();
     }
-    if (!file.empty()) write_cached(file, entry);
+    if (!file.empty()) write_cached(file, key, entry);
     out.from_cache[family] = false;
     out.by_family[family] = std::move(decoder);
   }
