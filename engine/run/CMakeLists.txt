@@ -15,6 +15,7 @@ bcisim_library(bcisim_run
   metric_catalog.cpp
   scenario_mapping.cpp
   run_scenario.cpp
+  resource_estimate.cpp
   scripted_session.cpp
   session_recording.cpp
   sweep.cpp

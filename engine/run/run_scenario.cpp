@@ -5,6 +5,7 @@
 
 #include "engine/run/build_info.hpp"
 #include "engine/run/output_directory.hpp"
+#include "engine/run/parallel.hpp"
 #include "engine/scenario/scenario.hpp"
 
 namespace bcisim::run {
@@ -25,7 +26,9 @@ ExperimentOutput execute(const ExperimentRegistry& registry, const scenario::Sce
 }
 
 ExperimentOutput run_to_directory(const ExperimentRegistry& registry, const scenario::Scenario& sc, const std::filesystem::path& out_dir,
-                                  const Progress& progress) {
+                                  const Progress& progress, const KeyLocator& locate) {
+  // Before the staging directory exists: a run too large for the disk or the memory leaves nothing.
+  check_resources(sc, estimate_resources(sc, worker_threads()), resource_limits(out_dir), locate);
   OutputDirectory dir(out_dir);
   ExperimentOutput output = execute(registry, sc, &dir, progress);
   write_output_directory(sc, output, dir);

@@ -14,6 +14,7 @@
 #include "engine/run/experiment_output.hpp"
 #include "engine/run/output_directory.hpp"
 #include "engine/run/progress.hpp"
+#include "engine/run/resource_estimate.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::run {
@@ -41,8 +42,11 @@ ExperimentOutput execute(const ExperimentRegistry& registry, const scenario::Sce
 // earlier run there).
 void write_output_directory(const scenario::Scenario& scenario, const ExperimentOutput& output, OutputDirectory& dir);
 
-// execute() + write_output_directory() into out_dir; returns the experiment's output.
+// execute() + write_output_directory() into out_dir; returns the experiment's output. First, a
+// scenario whose estimated files or memory exceed what the machine has is refused
+// (scenario::ScenarioError, resource_estimate.hpp) before anything is written; `locate` places
+// that error at the driving key's file:line:col (locate_keys_in), else at the scenario's name.
 ExperimentOutput run_to_directory(const ExperimentRegistry& registry, const scenario::Scenario& scenario,
-                                  const std::filesystem::path& out_dir, const Progress& progress = {});
+                                  const std::filesystem::path& out_dir, const Progress& progress = {}, const KeyLocator& locate = {});
 
 }  // namespace bcisim::run

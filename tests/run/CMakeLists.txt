@@ -41,3 +41,9 @@ bcisim_test(realism_tests SOURCES realism_test.cpp LIBS bcisim_realism)
 add_subdirectory(rakshit2020)
 add_subdirectory(ha2021)
 add_subdirectory(bhattacharyya)
+
+# Resource limits (issue 17 part 6): the estimate of a run's files and memory against small runs
+# of every kind, the refusal before anything is written, in the library and through bcisim.
+bcisim_test(resource_limit_tests SOURCES resource_estimate_test.cpp LIBS bcisim_rakshit2020 bcisim_ha2021 bcisim_bhattacharyya)
+target_compile_definitions(resource_limit_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
+add_dependencies(resource_limit_tests bcisim)
