@@ -257,6 +257,7 @@ Decision CcaSsvepDecoder::decide(const Eigen::VectorXd& correlations) const {
 
 Decision CcaSsvepDecoder::decode(const Eigen::MatrixXd& window) const {
   if (!calibrated()) throw std::logic_error("cca ssvep decoder: decode() before calibrate()");
+  if (!finite_window(window)) return rejected_window();
   return decide(correlations(window));
 }
 

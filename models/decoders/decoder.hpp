@@ -44,7 +44,17 @@ struct Epoch {
 struct Decision {
   int label = 0;       // 0 = nothing detected; otherwise the decoder's class (see each decoder)
   double score = 0.0;  // signed confidence of the last stage (positive: the chosen class)
+  // The window held a NaN or an infinity (a fault upstream: the recording, the preprocessing):
+  // no decision was made. Every feature of such a window would be NaN and a classifier's
+  // comparisons with NaN pick an arbitrary class, so the decoder does not look at it; label is 0
+  // and score 0, so nothing non-finite flows on, and the caller must count or fail on it (the
+  // closed loop fails the trial with its reason: engine/run/decoding/online_decoding.hpp).
+  bool rejected = false;
 };
+
+// True when every sample of the window is finite; decode() answers rejected_window() otherwise.
+inline bool finite_window(const Eigen::MatrixXd& window) { return window.allFinite(); }
+inline Decision rejected_window() { return Decision{.label = 0, .score = 0.0, .rejected = true}; }
 
 class Decoder {
  public:
@@ -58,6 +68,7 @@ class Decoder {
   // Labels this decoder can output, 0 (nothing) included, ascending.
   virtual std::vector<int> labels() const = 0;
   virtual void calibrate(const std::vector<Epoch>& epochs, kernel::RandomStream& rng) = 0;
+  // A window with a non-finite sample gives rejected_window(), never a NaN score or a throw.
   virtual Decision decode(const Eigen::MatrixXd& window) const = 0;
   virtual nlohmann::json to_json() const = 0;
   virtual void load_json(const nlohmann::json& j) = 0;

@@ -99,6 +99,7 @@ Eigen::VectorXd RiemannianDecoder::tangent_features(const Eigen::MatrixXd& windo
 Decision RiemannianDecoder::decode(const Eigen::MatrixXd& window) const {
   if (!calibrated()) throw std::logic_error("riemannian decoder: decode() before calibrate()");
   check_window(window);
+  if (!finite_window(window)) return rejected_window();
   Decision d;
   if (options_.method == RiemannianMethod::kMdm) {
     const Eigen::MatrixXd c = covariance(window);

@@ -381,6 +381,7 @@ Decision TrcaSsvepDecoder::decide(const Eigen::VectorXd& scores) const {
 
 Decision TrcaSsvepDecoder::decode(const Eigen::MatrixXd& window) const {
   if (!calibrated()) throw std::logic_error("trca ssvep decoder: decode() before calibrate()");
+  if (!finite_window(window)) return rejected_window();
   return decide(scores(window));
 }
 

@@ -181,6 +181,7 @@ Eigen::VectorXd XdawnCovarianceDecoder::tangent_features(const Eigen::MatrixXd& 
 
 Decision XdawnCovarianceDecoder::decode(const Eigen::MatrixXd& window) const {
   if (!calibrated()) throw std::logic_error("xdawn covariance decoder: decode() before calibrate()");
+  if (!finite_window(window)) return rejected_window();
   double s = 0.0;
   if (options_.method == XdawnCovarianceMethod::kMdm) {
     const Eigen::MatrixXd c = covariance(window);

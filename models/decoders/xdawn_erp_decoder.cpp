@@ -114,6 +114,7 @@ void XdawnErpDecoder::calibrate(const std::vector<Epoch>& epochs, kernel::Random
 
 Decision XdawnErpDecoder::decode(const Eigen::MatrixXd& window) const {
   if (!calibrated()) throw std::logic_error("xdawn erp decoder: decode() before calibrate()");
+  if (!finite_window(window)) return rejected_window();
   const Eigen::MatrixXd z = scaler_.transform(features(window).transpose());
   const double s = lda_.decision_function(z)(0, 0);  // the score of label 1
   return {s > options_.decision_threshold ? 1 : 0, s};

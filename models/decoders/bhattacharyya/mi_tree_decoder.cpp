@@ -88,7 +88,10 @@ Decision MiTreeDecoder::decide(const Eigen::VectorXd& f) const {
   return Decision{.label = movement_label(side, part), .score = score_of(node, node.decision_function(part_row), part)};
 }
 
-Decision MiTreeDecoder::decode(const Eigen::MatrixXd& window) const { return decide(features_.compute(window)); }
+Decision MiTreeDecoder::decode(const Eigen::MatrixXd& window) const {
+  if (!finite_window(window)) return rejected_window();
+  return decide(features_.compute(window));
+}
 
 nlohmann::json MiTreeDecoder::to_json() const {
   if (!calibrated()) throw std::logic_error("bhattacharyya MI tree: to_json before calibrate");

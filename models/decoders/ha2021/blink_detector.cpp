@@ -162,6 +162,7 @@ BlinkDetection BlinkDetector::detect(const Eigen::MatrixXd& window) const {
 }
 
 Decision BlinkDetector::decode(const Eigen::MatrixXd& window) const {
+  if (!finite_window(window)) return rejected_window();
   const BlinkDetection d = detect(window);
   return {d.detected ? 1 : 0, d.score};
 }

@@ -103,6 +103,7 @@ ChewDetection ChewDetector::detect(const Eigen::MatrixXd& window) const {
 }
 
 Decision ChewDetector::decode(const Eigen::MatrixXd& window) const {
+  if (!finite_window(window)) return rejected_window();
   const ChewDetection d = detect(window);
   return {d.detected ? 1 : 0, d.score};
 }

@@ -140,6 +140,7 @@ SsvepDetection SsvepDetector::detect(const Eigen::MatrixXd& window) const {
 }
 
 Decision SsvepDetector::decode(const Eigen::MatrixXd& window) const {
+  if (!finite_window(window)) return rejected_window();
   const SsvepDetection d = detect(window);
   return {d.target, d.margin};
 }

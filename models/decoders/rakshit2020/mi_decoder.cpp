@@ -229,7 +229,8 @@ int MiDecoder::direction(const Eigen::MatrixXd& window) const {
 
 Decision MiDecoder::decode(const Eigen::MatrixXd& window) const {
   if (!calibrated()) throw std::logic_error("MiDecoder::decode: not calibrated");
-  const Prepared p = prepare(window);
+  const Prepared p = prepare(window);  // checks the shape first
+  if (!finite_window(window)) return rejected_window();
   Decision d;
   for (int stage = 0; stage < 2; ++stage) {
     const Stage& s = stages_[stage];

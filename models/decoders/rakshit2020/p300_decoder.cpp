@@ -172,6 +172,7 @@ void P300Decoder::calibrate(const std::vector<Epoch>& epochs, kernel::RandomStre
 
 Decision P300Decoder::decode(const Eigen::MatrixXd& window) const {
   check_window(window);
+  if (!finite_window(window)) return rejected_window();
   const Eigen::VectorXd f = features(window);
   const Eigen::MatrixXd z = scaler_.transform(f.transpose());
   const Eigen::MatrixXd s = classifier_->decision_function(select_columns(z, selected_));

@@ -138,6 +138,7 @@ Decision SsvepDecoder::decode(const Eigen::MatrixXd& window) const {
     throw std::invalid_argument("ssvep decoder: window must be " + std::to_string(channels_) + " x " +
                                 std::to_string(window_samples_) + " like the calibration epochs");
   }
+  if (!finite_window(window)) return rejected_window();
   return decide(ssvep_features(window, options_.features));
 }
 

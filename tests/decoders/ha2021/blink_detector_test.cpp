@@ -118,6 +118,24 @@ TEST(BlinkDetector, NoBlinksGiveNothingAndScoreZero) {
   }
 }
 
+// Issue 17: a NaN or an infinity in the window is no triple blink and no NaN score; a blink
+// window around it is still detected (decoders::rejected_window()).
+TEST(BlinkDetector, ANonFiniteWindowIsRejectedNotDecided) {
+  const BlinkDetector det = calibrated_detector(512.0);
+  auto rng = kernel::RandomStream::from_seed(12);
+  const Eigen::MatrixXd sound = det.filter_window(raw_window(512.0, 3.0, 3, 0.5, rng));
+  ASSERT_EQ(det.decode(sound).label, 1);
+  ASSERT_FALSE(det.decode(sound).rejected);
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    Eigen::MatrixXd w = sound;
+    w(0, 700) = bad;
+    const decoders::Decision d = det.decode(w);
+    EXPECT_TRUE(d.rejected) << bad;
+    EXPECT_EQ(d.label, 0) << bad;
+    EXPECT_EQ(d.score, 0.0) << bad;
+  }
+}
+
 // Step (3): two windows where step (1) miscounts and the Mexican-hat CWT, tuned to blink widths,
 // finds the three blinks; with the fallback off, both are missed. (Found with
 // /usr/bin/python3, scipy and pywt on the noise-free signals first.)

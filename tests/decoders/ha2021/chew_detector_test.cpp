@@ -4,6 +4,8 @@
 // 1.5 Hz with 45 % duty (the profiles' chewing rhythm), as the paper's 4 s chewing epochs.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -74,6 +76,23 @@ TEST(ChewDetector, ThresholdIsHalfThePooledMedianEnvelope) {
   Eigen::MatrixXd w(1, 2);
   w << 1.0, 3.0;
   EXPECT_DOUBLE_EQ(plain.envelope(w)(0), 2.0 * 512.0);
+}
+
+// Issue 17: a NaN or an infinity in the window is no chewing and no NaN score; the chewing
+// window around it is still detected (decoders::rejected_window()).
+TEST(ChewDetector, ANonFiniteWindowIsRejectedNotDecided) {
+  const ChewDetector det = calibrated_detector(512.0);
+  auto rng = kernel::RandomStream::from_seed(41);
+  const Eigen::MatrixXd sound = det.filter_window(raw_window(2, 512.0, rhythmic_chewing(512.0, 4.0, 0.0, 4.0), rng));
+  ASSERT_EQ(det.decode(sound).label, 1);
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    Eigen::MatrixXd w = sound;
+    w(1, 1500) = bad;
+    const decoders::Decision d = det.decode(w);
+    EXPECT_TRUE(d.rejected) << bad;
+    EXPECT_EQ(d.label, 0) << bad;
+    EXPECT_EQ(d.score, 0.0) << bad;
+  }
 }
 
 TEST(ChewDetector, ChewingForTwoAndAHalfSecondsIsDetectedAndForOneAndAHalfIsNot) {

@@ -127,6 +127,23 @@ TEST(SsvepDetector, EveryMethodPicksEachLedFromThreeChannelsAt512And128Hz) {
   }
 }
 
+// Issue 17: a NaN or an infinity in the window selects no LED and gives no NaN margin; the
+// SSVEP window around it is still decided (decoders::rejected_window()).
+TEST(SsvepDetector, ANonFiniteWindowIsRejectedNotDecided) {
+  const SsvepDetector det = detector(128.0);
+  auto rng = kernel::RandomStream::from_seed(17);
+  const Eigen::MatrixXd sound = det.filter_window(raw_window(3, 128.0, 4.0, kLeds[2], 2.5, rng));
+  ASSERT_EQ(det.decode(sound).label, 3);
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    Eigen::MatrixXd w = sound;
+    w(w.rows() - 1, 200) = bad;
+    const decoders::Decision d = det.decode(w);
+    EXPECT_TRUE(d.rejected) << bad;
+    EXPECT_EQ(d.label, 0) << bad;
+    EXPECT_EQ(d.score, 0.0) << bad;
+  }
+}
+
 TEST(SsvepDetector, OneChannelOzWorksAsWell) {
   const SsvepDetector det = detector(512.0, {"Oz"});
   EXPECT_EQ(det.input_rows(), 2);
