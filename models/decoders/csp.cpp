@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,27 @@ Matrix shrink(const Matrix& c, double s) {
   return out;
 }
 
+// Eq. (9) needs C_a + C_b positive definite. A flat or duplicated channel (or fewer samples than
+// channels) makes it singular, and the generalized eigenproblem then gives filters of arbitrary
+// size or NaN, which would flow into the classifier unnoticed (mne's eigh raises there). The
+// ratio of the extreme eigenvalues says it: sound band-passed EEG stays many orders above the
+// bound; exactly dependent channels fall to round-off (~1e-16).
+constexpr double kSingularRatio = 1e-10;
+
+template <typename Matrix>
+void require_positive_definite(const Matrix& sum, const char* who) {
+  if (!sum.allFinite())
+    throw std::invalid_argument(std::string(who) + ": C_a + C_b is not finite (a NaN or an infinity in the calibration epochs)");
+  const Eigen::SelfAdjointEigenSolver<Matrix> es(sum, Eigen::EigenvaluesOnly);
+  const double smallest = es.eigenvalues().minCoeff(), largest = es.eigenvalues().maxCoeff();
+  if (es.info() == Eigen::Success && largest > 0.0 && smallest > kSingularRatio * largest) return;
+  char ratio[32];
+  std::snprintf(ratio, sizeof ratio, "%.3g", largest > 0.0 ? smallest / largest : 0.0);
+  throw std::invalid_argument(std::string(who) + ": C_a + C_b is singular (smallest / largest eigenvalue " + ratio +
+                              ", below 1e-10): a flat or duplicated channel, or fewer samples than channels; CSP shrinkage > 0 "
+                              "would regularise it");
+}
+
 // Column indices of the kept eigenvectors, eigenvalues ascending: the m largest (largest first),
 // then the m smallest (smallest first).
 std::vector<Eigen::Index> kept_order(Eigen::Index p, int pairs) {
@@ -63,6 +85,7 @@ void Csp::fit(const std::vector<Eigen::MatrixXd>& class_a, const std::vector<Eig
               double shrinkage) {
   const Eigen::MatrixXd ca = shrink(concatenated_covariance(class_a), shrinkage);
   const Eigen::MatrixXd cb = shrink(concatenated_covariance(class_b), shrinkage);
+  require_positive_definite<Eigen::MatrixXd>(ca + cb, "csp");
   // eq. (9) by GEVD: C_a w = lambda (C_a + C_b) w, eigenvalues ascending, w^T (C_a + C_b) w = 1.
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(ca, ca + cb, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
   if (ges.info() != Eigen::Success) throw std::runtime_error("csp: generalized eigenproblem failed");
@@ -100,6 +123,7 @@ void ComplexCsp::fit(const std::vector<Eigen::MatrixXcd>& class_a, const std::ve
                      int pairs, double shrinkage) {
   const Eigen::MatrixXcd ca = shrink(concatenated_covariance(class_a), shrinkage);
   const Eigen::MatrixXcd cb = shrink(concatenated_covariance(class_b), shrinkage);
+  require_positive_definite<Eigen::MatrixXcd>(ca + cb, "mpcsp");
   // Appendix A, eq. (24): C*_a w = lambda (C*_a + C*_b) w by Cholesky whitening.
   const Eigen::LLT<Eigen::MatrixXcd> llt(ca + cb);
   if (llt.info() != Eigen::Success) throw std::runtime_error("mpcsp: C*_a + C*_b is not positive definite");

@@ -42,6 +42,9 @@ class Csp {
  public:
   // class_a, class_b: epochs (channels x samples) of the two classes. pairs: m (2m filters kept;
   // 1 <= m <= channels / 2). shrinkage in [0, 1): C <- (1 - s) C + s trace(C)/p I per class.
+  // A singular C_a + C_b (a flat or duplicated channel, fewer samples than channels; smallest /
+  // largest eigenvalue below 1e-10) or a non-finite one is refused with std::invalid_argument
+  // and its reason: no filters of arbitrary size or NaN. ComplexCsp::fit likewise.
   void fit(const std::vector<Eigen::MatrixXd>& class_a, const std::vector<Eigen::MatrixXd>& class_b, int pairs,
            double shrinkage = 0.0);
   // 2m log-power features of one epoch (channels x samples).

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/kernel/random.hpp"
 #include "models/decoders/csp.hpp"
@@ -59,6 +62,71 @@ TEST(Csp, DiagonalCovariancesGiveChannelFiltersAndKnownEigenvalues) {
   Csp back;
   back.load_json(nlohmann::json::parse(csp.to_json().dump()));
   EXPECT_EQ(back.features(a[3]), csp.features(a[3]));
+}
+
+// Issue 17: a singular C_a + C_b (a flat channel, a duplicated channel, fewer samples than
+// channels) or a non-finite one is refused with its reason, by both kinds of CSP; the paper's CSP
+// has no regularisation (mne's CSP with reg=None raises there too), and shrinkage > 0 is the
+// documented way to regularise it, giving finite filters and features.
+TEST(Csp, ASingularOrNonFiniteCovarianceIsRefusedWithItsReason) {
+  const auto analytic = [](const std::vector<Eigen::MatrixXd>& epochs) {
+    std::vector<Eigen::MatrixXcd> out;
+    for (const auto& e : epochs) out.push_back(dsp::analytic_signal_rows(e));
+    return out;
+  };
+  const auto expect_refused = [&](const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b, const std::string& what,
+                                  const std::string& reason) {
+    for (const bool complex : {false, true}) {
+      std::string message;
+      try {
+        if (complex) {
+          ComplexCsp().fit(analytic(a), analytic(b), 2);
+        } else {
+          Csp().fit(a, b, 2);
+        }
+      } catch (const std::invalid_argument& e) {
+        message = e.what();
+      }
+      EXPECT_NE(message.find(reason), std::string::npos) << what << (complex ? " (mpcsp): " : " (csp): ") << message;
+      EXPECT_NE(message.find(complex ? "mpcsp: " : "csp: "), std::string::npos) << what << ": " << message;
+    }
+  };
+  auto rng = kernel::RandomStream::from_seed(4);
+  const Eigen::VectorXd sd = Eigen::VectorXd::Ones(6);
+  const auto a = gaussian_epochs(sd, 20, 100, rng);
+  const auto b = gaussian_epochs(sd, 20, 100, rng);
+
+  auto flat_a = a, flat_b = b;  // an electrode that records nothing
+  for (auto* set : {&flat_a, &flat_b})
+    for (auto& e : *set) e.row(3).setZero();
+  expect_refused(flat_a, flat_b, "flat channel", "C_a + C_b is singular");
+
+  auto dup_a = a, dup_b = b;  // two channels wired to the same electrode
+  for (auto* set : {&dup_a, &dup_b})
+    for (auto& e : *set) e.row(4) = e.row(1);
+  expect_refused(dup_a, dup_b, "duplicated channel", "C_a + C_b is singular");
+
+  // One epoch of two samples per class: four samples cannot span six channels.
+  const auto few_a = gaussian_epochs(sd, 1, 2, rng), few_b = gaussian_epochs(sd, 1, 2, rng);
+  expect_refused(few_a, few_b, "too few samples", "C_a + C_b is singular");
+
+  auto nan_a = a;
+  nan_a[5](2, 17) = std::nan("");
+  expect_refused(nan_a, b, "NaN", "C_a + C_b is not finite");
+
+  // Regularised, the same flat-channel data give finite filters and features.
+  Csp csp;
+  ASSERT_NO_THROW(csp.fit(flat_a, flat_b, 2, 0.1));
+  EXPECT_TRUE(csp.filters().allFinite());
+  EXPECT_TRUE(csp.eigenvalues().allFinite());
+  EXPECT_TRUE(csp.features(flat_a.front()).allFinite());
+  ComplexCsp mpcsp;
+  ASSERT_NO_THROW(mpcsp.fit(analytic(flat_a), analytic(flat_b), 2, 0.1));
+  EXPECT_TRUE(mpcsp.filters().allFinite());
+  EXPECT_TRUE(mpcsp.features(analytic(flat_a).front()).allFinite());
+  // And the sound data still fit (the check cannot pass by refusing everything).
+  EXPECT_NO_THROW(Csp().fit(a, b, 2));
+  EXPECT_NO_THROW(ComplexCsp().fit(analytic(a), analytic(b), 2));
 }
 
 TEST(Csp, MagnitudePhaseSolvesTheHermitianPencil) {

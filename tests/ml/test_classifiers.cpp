@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -169,6 +171,67 @@ TEST(Lda, LedoitWolfShrinkageIsAFraction) {
   EXPECT_GT(s, 0.0);
   EXPECT_LE(s, 1.0);
   EXPECT_EQ(ledoit_wolf_shrinkage(d.x.leftCols(1)), 0.0);
+}
+
+// Issue 17: singular covariances in LDA. The documented design regularises rather than fails
+// (lda.hpp, as sklearn): the svd solver cuts the rank at tol and takes a constant feature's zero
+// spread as 1, lsqr takes the minimum-norm least-squares solution, shrinkage makes the
+// covariance definite. On a constant feature, a duplicated feature and fewer samples than
+// features each gives finite coefficients and decisions, and still separates the classes where
+// the data do; what cannot be fitted at all is refused with its reason, never a NaN model.
+TEST(Lda, SingularCovariancesGiveFiniteModelsOrAReason) {
+  const std::vector<std::pair<std::string, LdaParams>> solvers{
+      {"svd", LdaParams{}},
+      {"lsqr", LdaParams{.solver = LdaSolver::kLsqr}},
+      {"lsqr fixed shrinkage", LdaParams{.solver = LdaSolver::kLsqr, .shrinkage = LdaShrinkage::kFixed, .shrinkage_value = 0.2}},
+      {"lsqr ledoit-wolf", LdaParams{.solver = LdaSolver::kLsqr, .shrinkage = LdaShrinkage::kLedoitWolf}}};
+  const Data base = gaussian_classes({0, 1}, 80, 4, 3.0, 21);
+  const Data base_test = gaussian_classes({0, 1}, 80, 4, 3.0, 22);
+  Data constant = base, constant_test = base_test;  // a flat channel's feature
+  constant.x.col(2).setConstant(5.0);
+  constant_test.x.col(2).setConstant(5.0);
+  Data duplicated = base, duplicated_test = base_test;  // the same feature twice
+  duplicated.x.col(3) = duplicated.x.col(0);
+  duplicated_test.x.col(3) = duplicated_test.x.col(0);
+  const Data few = gaussian_classes({0, 1}, 6, 10, 3.0, 23);  // 6 samples, 10 features
+  const Data few_test = gaussian_classes({0, 1}, 40, 10, 3.0, 24);
+  struct Case {
+    const char* name;
+    const Data& train;
+    const Data& test;
+    double min_accuracy_percent;
+  };
+  for (const Case& c : {Case{"constant feature", constant, constant_test, 90.0}, Case{"duplicated feature", duplicated, duplicated_test, 90.0},
+                        Case{"fewer samples than features", few, few_test, 0.0}}) {
+    for (const auto& [name, params] : solvers) {
+      SCOPED_TRACE(std::string(c.name) + ", " + name);
+      Lda lda(params);
+      ASSERT_NO_THROW(lda.fit(c.train.x, c.train.y));
+      EXPECT_TRUE(lda.coef().allFinite());
+      EXPECT_TRUE(lda.intercept().allFinite());
+      EXPECT_TRUE(lda.decision_function(c.test.x).allFinite());
+      EXPECT_GE(accuracy_percent(c.test.y, lda.predict(c.test.x)), c.min_accuracy_percent);
+    }
+  }
+  // Nothing to fit: every feature constant (svd: no within-class scatter at all), or no more
+  // samples than classes (svd). lsqr's minimum-norm solution of a zero covariance is zero
+  // coefficients: the decision is the priors, finite.
+  Data flat = base;
+  flat.x.setConstant(1.0);
+  const auto reason = [&](const LdaParams& p, const Data& d) {
+    try {
+      Lda(p).fit(d.x, d.y);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(reason(LdaParams{}, flat), "Lda: within-class scatter has rank 0");
+  EXPECT_EQ(reason(LdaParams{}, Data{base.x.topRows(2), Labels{0, 1}}), "Lda: svd solver needs more samples than classes");
+  Lda lsqr(LdaParams{.solver = LdaSolver::kLsqr});
+  ASSERT_NO_THROW(lsqr.fit(flat.x, flat.y));
+  EXPECT_TRUE(lsqr.coef().allFinite());
+  EXPECT_TRUE(lsqr.decision_function(base_test.x).allFinite());
 }
 
 TEST(Mlp, SameSeedSameNetDifferentSeedDifferentNet) {

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <algorithm>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "engine/kernel/random.hpp"
 #include "models/decoders/rakshit2020/mi_decoder.hpp"
@@ -64,6 +66,16 @@ MiDecoderOptions with_variant(MiVariant v) {
   return o;
 }
 
+// What calibrate() refuses the epochs with ("" when it calibrates).
+std::string calibration_error(MiDecoder& decoder, const std::vector<Epoch>& epochs, kernel::RandomStream& rng) {
+  try {
+    decoder.calibrate(epochs, rng);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
 const MiVariant kVariants[] = {MiVariant::kClassical, MiVariant::kFilterBank, MiVariant::kMagnitudePhase};
 
 }  // namespace
@@ -111,6 +123,23 @@ TEST(MiDecoder, SyntheticLateralisedErdIsDecodedByEveryVariant) {
         }
       }
     }
+  }
+}
+
+// Issue 17: calibration epochs whose CSP covariance is singular (P4 recording exactly what C4
+// records) are refused by every variant with the CSP's reason, not turned into filters of
+// arbitrary size that would decide at random; the same set without the copy calibrates.
+TEST(MiDecoder, ADuplicatedChannelFailsTheCalibrationWithItsReason) {
+  auto rng = kernel::RandomStream::from_seed(17);
+  const auto sound = synthetic_set(15, rng);
+  auto duplicated = sound;
+  for (Epoch& e : duplicated) e.data.row(4) = e.data.row(1);
+  for (MiVariant v : kVariants) {
+    SCOPED_TRACE(decoders::to_string(v));
+    MiDecoder decoder(with_variant(v));
+    const std::string message = calibration_error(decoder, duplicated, rng);
+    EXPECT_NE(message.find("C_a + C_b is singular"), std::string::npos) << message;
+    EXPECT_EQ(calibration_error(decoder, sound, rng), "");  // the same decoder, on sound epochs
   }
 }
 
