@@ -46,7 +46,7 @@ struct ArmOptions {
   // commands motion on top of that (the paper's G2(s) has no gravity term).
   bool gravity_compensation = true;
   double communication_step_s = 1e-3;   // h: the longest internal step (DESIGN.md: 1 ms)
-  double gravity_m_s2 = 9.80665;         // ODE kinds only
+  double gravity_m_s2 = 9.80665;         // ODE kinds only; at most 1e3 m/s^2 (ode_articulated_arm.hpp)
   plant::DcMotorParams motor;            // Table I, the motor of every driven joint by default
   // Per driven joint (by name), a gear and motor of its own instead of gear_ratio,
   // gear_efficiency and motor above; joints not listed use those. Names that are not driven

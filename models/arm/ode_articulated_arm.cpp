@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace bcisim::arm {
@@ -17,6 +19,26 @@ namespace bcisim::arm {
 namespace {
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+// What dWorldStep is given and what it may give back (issue 17, an ODE simulation that
+// explodes). ODE does not return a non-finite state: it asserts, and aborts the process, as soon
+// as a body's orientation quaternion turns NaN, which an overflowing step makes it do. So a step
+// is refused before it is taken when a servo would be asked for a rate beyond kMaxServoRateRadS,
+// and undone when it leaves a body turning or moving faster than the bounds below, before a
+// next step could overflow; the gravity, whose constraint forces could overflow inside the step,
+// is bounded when the world is built. The bounds are far beyond any motor-driven arm (the papers'
+// links turn below 10 rad/s; a 24 V Table I motor without a gear, 390 rad/s) and far below where
+// double arithmetic on them overflows.
+constexpr double kMaxServoRateRadS = 1e4;
+constexpr double kMaxBodyRateRadS = 1e4;
+constexpr double kMaxBodySpeedMS = 1e4;
+constexpr double kMaxGravityMS2 = 1e3;   // about 100 g: nothing on Earth's surface needs more
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", v);
+  return text;
+}
 
 Eigen::Vector3d to_eigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
@@ -96,6 +118,9 @@ OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
   if (!std::isfinite(options.gravity_m_s2) || !std::isfinite(options.erp) ||
       !std::isfinite(options.cfm) || options.erp < 0.0 || options.erp > 1.0 || options.cfm < 0.0)
     return Result::failure(where + "invalid ODE options (gravity, ERP in [0, 1], CFM >= 0)");
+  if (std::abs(options.gravity_m_s2) > kMaxGravityMS2)
+    return Result::failure(where + "gravity " + number(options.gravity_m_s2) + " m/s^2 is beyond " + number(kMaxGravityMS2) +
+                           " m/s^2 (its constraint forces could overflow inside ODE)");
 
   std::unique_ptr<OdeArticulatedArm> arm(new OdeArticulatedArm(robot, options));
   OdeArticulatedArm& a = *arm;
@@ -380,6 +405,13 @@ double OdeArticulatedArm::inertia_bound_kg_m2(std::size_t joint) const {
 
 std::optional<std::string> OdeArticulatedArm::step(double h_s) {
   if (!(h_s > 0.0) || !std::isfinite(h_s)) return std::string("ODE step length must be > 0");
+  // Refused before anything changes: a servo rate ODE cannot step (see kMaxServoRateRadS).
+  for (const Hinge& h : hinges_) {
+    const double rate = (h.target_rad - h.position_rad) / h_s;
+    if (!(std::abs(rate) <= kMaxServoRateRadS))
+      return "joint " + robot_.joints[h.joint].name + " exploded: its servo was asked for " + number(rate) + " rad/s (target " +
+             number(h.target_rad) + " rad), beyond " + number(kMaxServoRateRadS) + " rad/s";
+  }
   std::vector<BodySnapshot>& before = step_snapshots_;   // members: no allocation per step
   before.clear();
   for (const Body& b : bodies_) before.push_back(snapshot(b.handle.get()));
@@ -410,11 +442,19 @@ std::optional<std::string> OdeArticulatedArm::step(double h_s) {
   std::vector<Reading>& readings = step_readings_;
   readings.clear();
   bool finite = true;
+  double fastest_rad_s = 0.0, fastest_m_s = 0.0;
   for (const Body& b : bodies_) {
     const dBodyID id = b.handle.get();
     finite = finite && to_eigen(dBodyGetPosition(id)).allFinite() &&
              to_eigen(dBodyGetLinearVel(id)).allFinite() &&
              to_eigen(dBodyGetAngularVel(id)).allFinite();
+    fastest_rad_s = std::max(fastest_rad_s, to_eigen(dBodyGetAngularVel(id)).norm());
+    fastest_m_s = std::max(fastest_m_s, to_eigen(dBodyGetLinearVel(id)).norm());
+  }
+  if (finite && (fastest_rad_s > kMaxBodyRateRadS || fastest_m_s > kMaxBodySpeedMS)) {
+    undo();
+    return "ODE step exploded: a body reached " + number(fastest_rad_s) + " rad/s and " + number(fastest_m_s) + " m/s, beyond " +
+           number(kMaxBodyRateRadS) + " rad/s or " + number(kMaxBodySpeedMS) + " m/s";
   }
   for (const Hinge& h : hinges_) {
     dJointID hj = h.handle.get();

@@ -77,7 +77,8 @@ class OdeArticulatedArm {
   };
 
   // initial_positions_rad: one per robot joint (fixed joints' values ignored). Errors name the
-  // link or joint at fault (a moving link without mass, unphysical mass properties).
+  // link or joint at fault (a moving link without mass, unphysical mass properties); a gravity
+  // beyond 1e3 m/s^2 (about 100 g), whose constraint forces could overflow inside ODE, is refused.
   static OrError<std::unique_ptr<OdeArticulatedArm>> build(
       const RobotDescription& robot, std::span<const double> initial_positions_rad,
       const Options& options);
@@ -101,8 +102,11 @@ class OdeArticulatedArm {
   double last_step_work_j(std::size_t joint) const;
   void set_target_rad(std::size_t joint, double target_rad);
 
-  // One dWorldStep of h_s seconds. A non-finite result restores the bodies to their state before
-  // the step and returns the reason; the arm is then at its last good state.
+  // One dWorldStep of h_s seconds. ODE aborts the process on a NaN orientation rather than
+  // returning one, so what would overflow is kept from it: a servo asked for more than 1e4 rad/s
+  // (an absurd or NaN target) is refused before the step; a step whose result is not finite or
+  // leaves a body faster than 1e4 rad/s or 1e4 m/s is undone (the bodies restored to their state
+  // before it). Either way the reason is returned and the arm stays at its last good state.
   std::optional<std::string> step(double h_s);
 
   // Torque (N·m) the joint must supply to hold the current pose against gravity: minus the

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -405,6 +406,107 @@ TEST(GearedOdeArm, JointLimitFailsTheTrialWithItsReasonAndNoNaN) {
   EXPECT_TRUE(std::isfinite(arm->energy().residual_j()));
   // 6 V drives joint 3 at about 0.6 rad/s, under its 36°/s = 0.628 rad/s limit.
   EXPECT_FALSE(arm->limit_report(2).speed_limit_exceeded());
+}
+
+// Issue 17: an ODE step that explodes. ODE itself does not return a non-finite state (it aborts
+// the process on a NaN orientation), so OdeArticulatedArm::step() refuses a servo rate beyond
+// 1e4 rad/s before stepping (an absurd or NaN target), and undoes a step that leaves a body
+// faster than 1e4 rad/s or m/s. Either way the reason is returned, the arm stays at its last
+// good state, and a sound step goes on from it.
+TEST(OdeArticulatedArm, AStepThatWouldExplodeIsRefusedOrUndoneWithItsReason) {
+  auto robot = load_robot_description(jaco::default_urdf_path(), {});
+  ASSERT_TRUE(robot) << robot.error;
+  std::vector<double> q(robot.value->joints.size(), 0.0);
+  for (std::size_t i = 0; i < jaco::kJointNames.size(); ++i) q[*robot.value->joint_index(jaco::kJointNames[i])] = jaco::kHomePoseRad[i];
+  auto built = OdeArticulatedArm::build(*robot.value, q, {});
+  ASSERT_TRUE(built) << built.error;
+  OdeArticulatedArm& arm = **built.value;
+  const std::size_t j2 = *robot.value->joint_index(jaco::kJointNames[1]);
+  const std::size_t j3 = *robot.value->joint_index(jaco::kJointNames[2]);
+  for (std::size_t i = 0; i < jaco::kJointNames.size(); ++i) arm.set_target_rad(*robot.value->joint_index(jaco::kJointNames[i]), jaco::kHomePoseRad[i]);
+  ASSERT_EQ(arm.step(1e-3), std::nullopt);
+  std::vector<Eigen::Matrix4d> poses;
+  for (std::size_t l = 0; l < robot.value->links.size(); ++l) poses.push_back(arm.link_pose(l).matrix());
+  const double q2 = arm.position_rad(j2), q3 = arm.position_rad(j3), energy = arm.kinetic_energy_j() + arm.potential_energy_j();
+  // Refused: nothing changed, to the bit. Undone: the bodies restored from their snapshot (ODE
+  // rebuilds the rotation from the restored quaternion: round-off).
+  const auto expect_unchanged = [&](const std::string& what, double tolerance) {
+    EXPECT_EQ(arm.position_rad(j2), q2) << what;
+    EXPECT_EQ(arm.position_rad(j3), q3) << what;
+    for (std::size_t l = 0; l < robot.value->links.size(); ++l)
+      EXPECT_LE((arm.link_pose(l).matrix() - poses[l]).cwiseAbs().maxCoeff(), tolerance) << what << ": " << robot.value->links[l].name;
+    EXPECT_NEAR(arm.kinetic_energy_j() + arm.potential_energy_j(), energy, tolerance) << what;
+    EXPECT_TRUE(std::isfinite(arm.drive_torque_n_m(j2)) && std::isfinite(arm.rate_rad_s(j2))) << what;
+  };
+
+  for (const double target : {1e300, std::nan("")}) {
+    arm.set_target_rad(j2, target);
+    const auto why = arm.step(1e-3);
+    ASSERT_TRUE(why.has_value()) << target;
+    EXPECT_EQ(why->rfind("joint j2n6s300_joint_2 exploded: its servo was asked for ", 0), 0u) << *why;
+    EXPECT_NE(why->find("beyond 10000 rad/s"), std::string::npos) << *why;
+    expect_unchanged(std::to_string(target), 0.0);
+  }
+  // Each servo within its bound, but joints 2 and 3 (parallel axes, the URDF's pointing opposite
+  // ways) add up: link 3 would turn at 18000 rad/s after the step.
+  arm.set_target_rad(j2, q2 + 9.0);
+  arm.set_target_rad(j3, q3 - 9.0);
+  const auto why = arm.step(1e-3);
+  ASSERT_TRUE(why.has_value());
+  EXPECT_EQ(why->rfind("ODE step exploded: a body reached ", 0), 0u) << *why;
+  expect_unchanged("two fast servos", 1e-12);
+
+  arm.set_target_rad(j2, q2 + 1e-4);  // sound targets again: the arm steps on from its last state
+  arm.set_target_rad(j3, q3);
+  EXPECT_EQ(arm.step(1e-3), std::nullopt);
+  EXPECT_NEAR(arm.position_rad(j2), q2 + 1e-4, 1e-6);
+}
+
+// Issue 17: the geared arm driven by an absurd armature voltage. Each size of it is caught at a
+// different place, always with its reason and the time: the link's speed after the step (above
+// 50 rad/s: "diverged"), the servo rate before the ODE step ("exploded"), or the motor's CVODE.
+// The failure stays (a later step returns it), and no accessor returns a NaN or an infinity.
+// An absurd gravity, whose constraint forces could overflow inside ODE, is refused when the arm is
+// built.
+TEST(GearedOdeArm, AnExplodingArmFailsWithItsReasonAndNoNaN) {
+  struct Case {
+    double volts;
+    const char* reason;
+  };
+  for (const Case& c : {Case{1e5, "joint j2n6s300_joint_1 diverged (link speed "}, Case{1e12, "joint j2n6s300_joint_1 exploded: its servo was asked for "},
+                        Case{1e100, "driven joint j2n6s300_joint_1: motor: CV_"}}) {
+    SCOPED_TRACE(c.volts);
+    auto arm = make();
+    ASSERT_TRUE(arm);
+    const Trace t = run(*arm, 200, [&c](std::int64_t) { return Volts{c.volts, 0, 0}; });
+    ASSERT_FALSE(t.last.ok);
+    std::printf("%g V: %s\n", c.volts, t.last.reason.c_str());
+    EXPECT_EQ(t.last.reason.rfind(c.reason, 0), 0u) << t.last.reason;
+    EXPECT_NE(t.last.reason.find(" at t = "), std::string::npos) << t.last.reason;
+    EXPECT_TRUE(arm->failed());
+    EXPECT_EQ(arm->failure_reason(), t.last.reason);
+    const StepResult again = arm->advance_to(arm->time_s() + 0.001, Volts{0, 0, 0});
+    EXPECT_FALSE(again.ok);
+    EXPECT_EQ(again.reason, t.last.reason);
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_TRUE(std::isfinite(arm->link_angle_rad(i))) << i;
+      EXPECT_TRUE(std::isfinite(arm->link_speed_rad_s(i))) << i;
+      EXPECT_TRUE(std::isfinite(arm->gravity_torque_n_m(i))) << i;
+      EXPECT_TRUE(std::isfinite(arm->motor_state(i).current_a)) << i;
+      EXPECT_TRUE(std::isfinite(arm->motor_state(i).speed_rad_s)) << i;
+    }
+    const ArmEnergyAccount e = arm->energy();
+    int k = 0;
+    for (const double v : {e.electrical_input_j, e.motor_resistive_loss_j, e.motor_viscous_loss_j, e.motor_stored_change_j, e.motor_brake_loss_j,
+                           e.motor_load_work_j, e.gear_loss_j, e.gear_output_work_j, e.drive_work_on_links_j, e.hold_work_on_links_j,
+                           e.arm_kinetic_j, e.arm_potential_j, e.arm_initial_mechanical_j, e.residual_j()})
+      EXPECT_TRUE(std::isfinite(v)) << "energy term " << k++ << ": " << v;
+  }
+  ArmOptions heavy;
+  heavy.gravity_m_s2 = 1e300;
+  const auto refused = GearedOdeArm::create(heavy);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error.find("gravity 1e+300 m/s^2 is beyond 1000 m/s^2 (its constraint forces could overflow inside ODE)"), std::string::npos) << refused.error;
 }
 
 TEST(GearedOdeArm, SpeedLimitIsCountedNotAFailure) {
