@@ -159,11 +159,22 @@ decoders::ErpEvidenceModel erp_evidence_model(const decoders::Decoder& decoder, 
   return decoders::fit_erp_evidence(absent, present, per_hop_probability(online.erp_false_positive_rate, online.hop, online.window));
 }
 
+// Whether any number in a model's JSON is NaN or infinite (nlohmann::json keeps them as numbers
+// and writes them as null, so a cached model would not even read back as the one trained).
+bool has_non_finite_number(const nlohmann::json& j) {
+  if (j.is_number_float()) return !std::isfinite(j.get<double>());
+  if (j.is_structured())
+    for (const auto& child : j)
+      if (has_non_finite_number(child)) return true;
+  return false;
+}
+
 }  // namespace
 
 
 CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::uint64_t index,
-                                             const std::vector<scenario::rakshit2020::DecoderFamily>& families, const std::filesystem::path& cache_dir) {
+                                             const std::vector<scenario::rakshit2020::DecoderFamily>& families, const std::filesystem::path& cache_dir,
+                                             const CalibrationRecordingFault& fault) {
   CalibratedDecoders out;
   std::optional<CalibrationRecording> recording;  // simulated only if some family is not cached
   for (const scenario::rakshit2020::DecoderFamily family : families) {
@@ -217,22 +228,34 @@ CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& sc, std::
         }
       }
     }
-    if (!recording) recording = record_calibration_session(sc, index);
-    const Eigen::MatrixXd pre = preprocess_causal(decoder->preprocess(), *recording);
-    const auto epochs = calibration_epochs(recording->session, pre, recording->fs_hz, sc.rakshit2020.calibration.ssvep_frequencies,
-                                           plan.epochs, sc.rakshit2020.online.window);
-    const std::string stream_path = "online/calibrate/" + name;
-    kernel::RandomStream rng(kernel::StreamKey{.seed = sc.seed, .subject = index, .path = stream_path});
-    decoder->calibrate(epochs, rng);
-    nlohmann::json entry{{"model", decoder->to_json()}};
-    if (erp) {
-      out.erp_threshold[family] = erp_operating_point(*decoder, recording->session, pre, recording->fs_hz, sc.rakshit2020.online);
-      entry["erp_threshold"] = out.erp_threshold[family];
+    if (!recording) {
+      recording = record_calibration_session(sc, index);
+      if (fault) fault(index, *recording);
     }
-    if (accumulate) {
-      out.erp_evidence[family] = erp_evidence_model(*decoder, recording->session, pre, recording->fs_hz, sc.rakshit2020.online);
-      entry["erp_evidence"] = out.erp_evidence[family].to_json();
+    // Whatever this subject's session makes a decoder refuse (a singular covariance, too few
+    // usable epochs) or produce (a non-finite model or operating point) is this subject's failed
+    // calibration, with its reason; nothing of it is cached.
+    nlohmann::json entry;
+    try {
+      const Eigen::MatrixXd pre = preprocess_causal(decoder->preprocess(), *recording);
+      const auto epochs = calibration_epochs(recording->session, pre, recording->fs_hz, sc.rakshit2020.calibration.ssvep_frequencies,
+                                             plan.epochs, sc.rakshit2020.online.window);
+      const std::string stream_path = "online/calibrate/" + name;
+      kernel::RandomStream rng(kernel::StreamKey{.seed = sc.seed, .subject = index, .path = stream_path});
+      decoder->calibrate(epochs, rng);
+      entry["model"] = decoder->to_json();
+      if (erp) {
+        out.erp_threshold[family] = erp_operating_point(*decoder, recording->session, pre, recording->fs_hz, sc.rakshit2020.online);
+        entry["erp_threshold"] = out.erp_threshold[family];
+      }
+      if (accumulate) {
+        out.erp_evidence[family] = erp_evidence_model(*decoder, recording->session, pre, recording->fs_hz, sc.rakshit2020.online);
+        entry["erp_evidence"] = out.erp_evidence[family].to_json();
+      }
+    } catch (const std::exception& e) {
+      throw CalibrationFailure(name + " decoder: " + e.what());
     }
+    if (has_non_finite_number(entry)) throw CalibrationFailure(name + " decoder: the calibration gave a model or threshold that is not finite");
     if (!file.empty()) write_cached(file, key, entry);
     out.from_cache[family] = false;
     out.by_family[family] = std::move(decoder);
@@ -282,6 +305,9 @@ std::optional<OnlineDecision> OnlineDecoderBank::decide(scenario::rakshit2020::D
   if (s.decoder == nullptr) return OnlineDecision{s.oracle->decide(true_label, rng), s.oracle->latency_s()};
   if (!s.ring->window(s.ring->total_samples(), window_samples_, s.window)) return std::nullopt;
   decoders::Decision d = s.decoder->decode(s.window);
+  // A window with a non-finite sample is no evidence either way: it must not cross the ERP
+  // threshold (which may be below 0) nor enter the accumulated evidence. The caller fails on it.
+  if (d.rejected) return OnlineDecision{d, s.decoder->processing_time_s()};
   if (s.evidence) {
     // Evidence accumulates over consecutive hops only: after a pause in listening (between
     // movements) it starts again from zero.

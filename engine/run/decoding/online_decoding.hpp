@@ -15,9 +15,11 @@
 // ring buffer; decide() takes the last window and returns the decision and its delivery delay
 // (the modelled processing time, or the oracle's latency).
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@
 #include "eeg_synth/amplifier.hpp"
 #include "engine/kernel/random.hpp"
 #include "engine/run/decoding/calibration_cache.hpp"
+#include "engine/run/decoding/calibration_session.hpp"
 #include "engine/scenario/scenario_config.hpp"
 #include "models/decoders/decoder.hpp"
 #include "models/decoders/erp_evidence.hpp"
@@ -51,11 +54,27 @@ struct CalibratedDecoders {
   std::map<scenario::rakshit2020::DecoderFamily, decoders::ErpEvidenceModel> erp_evidence;
 };
 
+// A subject's decoder that could not be calibrated on its session: a singular covariance (a
+// flat or duplicated channel), too few usable epochs, a model or threshold that is not finite.
+// what() names the family ("mi decoder: csp: C_a + C_b is singular ..."). Nothing is cached;
+// the closed loop reports the subject's calibration as failed and goes on with the next subject.
+class CalibrationFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A change a test makes to a subject's calibration recording before any decoder sees it (a
+// duplicated channel, a NaN): issue 17's numerical faults. No scenario key reaches it, and the
+// cache knows nothing of it (so a test that uses it calibrates without a cache).
+using CalibrationRecordingFault = std::function<void(std::uint64_t subject, CalibrationRecording& recording)>;
+
 // Calibrates (or reads from cache_dir when given) the decoders of `families` for subject
 // `index`: the paper's pipeline, or the family's reference method when its source is
-// reference (cached under its own name). cache_dir empty: no cache.
+// reference (cached under its own name). cache_dir empty: no cache. Throws CalibrationFailure
+// when a decoder cannot be calibrated on the subject's session.
 CalibratedDecoders calibrate_online_decoders(const scenario::Scenario& scenario, std::uint64_t index,
-                                             const std::vector<scenario::rakshit2020::DecoderFamily>& families, const std::filesystem::path& cache_dir);
+                                             const std::vector<scenario::rakshit2020::DecoderFamily>& families, const std::filesystem::path& cache_dir,
+                                             const CalibrationRecordingFault& fault = {});
 
 
 struct OnlineDecision {
@@ -75,7 +94,10 @@ class OnlineDecoderBank {
 
   // The family's decision on the window ending at the latest sample. true_label is the person's
   // state (for the oracle twin only; the real decoders never see it). nullopt until a whole
-  // window has been recorded.
+  // window has been recorded. A window holding a NaN or an infinity gives a decision with
+  // decision.rejected set (label 0, score 0; decoders::Decision): the streaming filters carry
+  // such a sample on in their state, so every later window of the family is rejected too, and
+  // the closed loop ends the trial as failed ("non-finite EEG reached the <family> decoder").
   std::optional<OnlineDecision> decide(scenario::rakshit2020::DecoderFamily family, int true_label, kernel::RandomStream& rng);
 
   // Whether `family` is decoded by its real decoder (else by its oracle twin).

@@ -28,8 +28,10 @@ arm::ArmOptions to_arm_options(const scenario::Scenario& sc) {
   return o;
 }
 
-std::unique_ptr<arm::ArmPlant> make_closed_loop_arm(const scenario::Scenario& sc) {
-  auto made = arm::make_arm_plant(to_arm_options(sc));
+std::unique_ptr<arm::ArmPlant> make_closed_loop_arm(const scenario::Scenario& sc) { return make_closed_loop_arm(to_arm_options(sc)); }
+
+std::unique_ptr<arm::ArmPlant> make_closed_loop_arm(const arm::ArmOptions& options) {
+  auto made = arm::make_arm_plant(options);
   if (!made) throw std::runtime_error("arm: " + made.error);
   return std::move(*made.value);
 }

@@ -14,5 +14,6 @@ arm::ArmOptions to_arm_options(const scenario::Scenario& scenario);
 
 // Throws std::runtime_error with the arm library's reason when the arm cannot be built.
 std::unique_ptr<arm::ArmPlant> make_closed_loop_arm(const scenario::Scenario& scenario);
+std::unique_ptr<arm::ArmPlant> make_closed_loop_arm(const arm::ArmOptions& options);
 
 }  // namespace bcisim::run

@@ -98,7 +98,9 @@ std::string renumber_trace_movements(const std::string& rows, std::int64_t base)
 
 }  // namespace
 
-ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& progress) {
+ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& progress) { return run_closed_loop(sc, progress, {}); }
+
+ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& progress, const ClosedLoopFaults& faults) {
   ExperimentOutput out;
   const Strategy strategy = sc.rakshit2020.controller.strategy;
   const std::vector<Family> families = families_of(strategy);
@@ -118,6 +120,7 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
     kernel::EventLog events;
     std::string trace;
     ordered_json json;
+    std::string calibration_failure;  // why the subject's decoders could not be calibrated
   };
   std::vector<SubjectSlot> slots(static_cast<std::size_t>(sc.subjects.count));
   const std::int64_t total = sc.subjects.count * sc.rakshit2020.task.trials;
@@ -137,22 +140,38 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
       if (scenario::rakshit2020::decoder_source(sc.rakshit2020.online, f) != scenario::rakshit2020::DecoderSource::kOracle) real_families.push_back(f);  // real or reference
     if (!real_families.empty()) {
       trial_progress("calibrating subject " + std::to_string(index));
-      real = calibrate_online_decoders(sc, index, real_families, sc.rakshit2020.online.cache ? default_calibration_cache() : std::filesystem::path{});
+      try {
+        real = calibrate_online_decoders(sc, index, real_families, sc.rakshit2020.online.cache ? default_calibration_cache() : std::filesystem::path{},
+                                         faults.calibration);
+      } catch (const CalibrationFailure& e) {
+        // No decoder, no trial: the subject's trials are not run (nor counted as movements), and
+        // the next subject is calibrated as usual.
+        slot.calibration_failure = e.what();
+        slot.events.begin_segment();
+        slot.events.record(kernel::Time{}, "calibration", "failure",
+                           {{"subject", static_cast<std::int64_t>(index)}, {"reason", slot.calibration_failure}});
+      }
     }
-    for (std::int64_t trial = 0; trial < sc.rakshit2020.task.trials; ++trial) {
+    for (std::int64_t trial = 0; trial < sc.rakshit2020.task.trials && slot.calibration_failure.empty(); ++trial) {
       trial_progress("subject " + std::to_string(index) + " trial " + std::to_string(trial));
+      const TrialFaults trial_faults = faults.trial ? faults.trial(index, static_cast<std::uint64_t>(trial)) : TrialFaults{};
       auto r = run_closed_loop_trial(sc, index, static_cast<std::uint64_t>(trial), profile, &real, slot.events, sc.trace.enabled ? &slot.trace : nullptr,
-                                     static_cast<std::int64_t>(slot.rows.size()));
+                                     static_cast<std::int64_t>(slot.rows.size()), trial_faults);
       slot.rows.insert(slot.rows.end(), r.begin(), r.end());
       ++done;
     }
+    if (!slot.calibration_failure.empty()) done += sc.rakshit2020.task.trials;
     ControlAggregate a = aggregate(slot.rows);
     slot.json["subject"] = index;
+    if (!slot.calibration_failure.empty()) slot.json["calibration_failed"] = slot.calibration_failure;
     slot.json["control"] = a.json;
   });
   std::vector<MovementRow> all;
   ordered_json per_subject = ordered_json::array();
+  std::vector<std::string> calibration_failures;  // "subject <k>: <reason>", in subject order
   for (SubjectSlot& slot : slots) {
+    if (!slot.calibration_failure.empty())
+      calibration_failures.push_back("subject " + slot.json["subject"].dump() + ": " + slot.calibration_failure);
     const auto base = static_cast<std::int64_t>(all.size());
     for (MovementRow& row : slot.rows) row.id += base;
     out.events.append(std::move(slot.events), [base](kernel::EventRecord& r) {
@@ -176,6 +195,9 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
   out.metrics["arm"] = sc.arm.kind;
   out.metrics["subjects"] = sc.subjects.count;
   out.metrics["trials_per_subject"] = sc.rakshit2020.task.trials;
+  // Only when some calibration failed: the metrics of a sound run keep their keys (the
+  // regression baselines compare every leaf).
+  if (!calibration_failures.empty()) out.metrics["calibrations_failed"] = calibration_failures.size();
   out.metrics["control"] = a.json;
   ordered_json paper_json;
   paper_json["table"] = "IX";
@@ -189,6 +211,7 @@ ExperimentOutput run_closed_loop(const scenario::Scenario& sc, const Progress& p
   if (sc.trace.enabled) out.trace_csv = trace;
 
   out.summary = closed_loop_summary(sc, a, paper);
+  for (const std::string& f : calibration_failures) out.summary += "calibration failed, no trials: " + f + "\n";
   return out;
 }
 

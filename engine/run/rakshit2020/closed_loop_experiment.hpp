@@ -19,12 +19,34 @@
 //
 // The BCI listens to one decoder at a time (selection -> direction -> motion), as the paper's
 // sequence of SSVEP, MI and P300 implies; only that decoder is evaluated each hop.
+//
+// Numerical faults (issue 17) end what they hit and nothing more: a subject whose decoders cannot
+// be calibrated (run::CalibrationFailure) runs no trial, and metrics.json says why
+// (per_subject[k].calibration_failed, and calibrations_failed counts them; both keys appear only
+// when some calibration failed); a trial whose arm or motors fail, or whose decoder meets a
+// non-finite EEG window, ends its open movement as "failed: <reason>" (trials.csv's status); the
+// run goes on with the next trial and subject either way.
+#include <cstdint>
+#include <functional>
+
+#include "engine/run/decoding/online_decoding.hpp"
 #include "engine/run/experiment_output.hpp"
 #include "engine/run/progress.hpp"
+#include "engine/run/rakshit2020/closed_loop_trial.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::run {
 
 ExperimentOutput run_closed_loop(const scenario::Scenario& scenario, const Progress& progress = {});
+
+// Faults a test injects to show what a numerical fault does to a run (issue 17): a change of a
+// subject's calibration recording, and per trial a TrialFaults. No scenario key reaches them.
+// Tests that change the calibration recording must run without the calibration cache
+// (online.cache: false), which knows nothing of the change.
+struct ClosedLoopFaults {
+  CalibrationRecordingFault calibration;
+  std::function<TrialFaults(std::uint64_t subject, std::uint64_t trial)> trial;
+};
+ExperimentOutput run_closed_loop(const scenario::Scenario& scenario, const Progress& progress, const ClosedLoopFaults& faults);
 
 }  // namespace bcisim::run

@@ -100,6 +100,13 @@ control::Rotation rotation_of_mi(int label) {
   return label == subject::kMiRight ? control::Rotation::kClockwise : control::Rotation::kCounterClockwise;
 }
 
+// The trial's arm: the scenario's, with the options a test's fault changes.
+std::unique_ptr<arm::ArmPlant> make_trial_arm(const scenario::Scenario& sc, const TrialFaults& faults) {
+  arm::ArmOptions options = to_arm_options(sc);
+  if (faults.arm) faults.arm(options);
+  return make_closed_loop_arm(options);
+}
+
 // One trial of one subject: the whole loop on one kernel::Simulator. The parts with their own
 // state and tests are the person (models/subject/rakshit2020/link_task_person.hpp), the BCI's stage machine
 // (bci_sequencer.hpp), the controller (models/control) and the movement record
@@ -108,8 +115,9 @@ control::Rotation rotation_of_mi(int label) {
 class Trial {
  public:
   Trial(const scenario::Scenario& sc, std::uint64_t subject, std::uint64_t trial, const eeg::SubjectProfile& profile,
-        const CalibratedDecoders* real, kernel::EventLog& log, std::string* trace, std::int64_t movement_base)
+        const CalibratedDecoders* real, kernel::EventLog& log, std::string* trace, std::int64_t movement_base, const TrialFaults& faults)
       : sc_(sc),
+        faults_(faults),
         movement_base_(movement_base),
         strategy_(sc.rakshit2020.controller.strategy),
         subject_(subject),
@@ -129,7 +137,7 @@ class Trial {
         controller_(make_controller(sc, strategy_)),
         perception_(subject::PerceptionOptions{.threshold_rad = sc.rakshit2020.person.perceptual_threshold * kDegToRad,
                                                .delay_s = sc.rakshit2020.person.perceptual_delay}),
-        arm_(make_closed_loop_arm(sc)) {
+        arm_(make_trial_arm(sc, faults)) {
     h_ = Time::from_seconds_rounded(sc.plant.communication_step);
     control_period_ = Time::from_seconds_rounded(sc.rakshit2020.controller.control_period);
     hop_ = Time::from_seconds_rounded(sc.rakshit2020.online.hop);
@@ -254,6 +262,16 @@ class Trial {
     }
   }
 
+  // The joint of the link person_decides() would choose now (the first link once all are done).
+  int next_link_joint() const {
+    std::vector<subject::LinkStatus> status;
+    for (const LinkTarget& t : links_) status.push_back({t.target_rad - angle(t.joint), t.movements});
+    const auto strategy = sc_.rakshit2020.person.link_selection == scenario::rakshit2020::LinkSelection::kFixedOrder ? subject::LinkSelection::kFixedOrder
+                                                                                            : subject::LinkSelection::kLargestError;
+    const auto choice = subject::choose_link(status, strategy, sc_.rakshit2020.person.done_threshold * kDegToRad, 1);
+    return links_[choice ? static_cast<std::size_t>(*choice) : 0].joint;
+  }
+
   void start_imagining() {
     if (bci_.stage() != Stage::kDirection) return;  // the BCI gave up (or moved on) meanwhile
     const LinkTarget* t = target_of_joint(moving_joint_);
@@ -306,6 +324,8 @@ class Trial {
       const std::int64_t m = std::min<std::int64_t>(n, eeg::EegGenerator::kBlockSamples);
       if (block_.cols() != m) block_.resize(generator_.channels(), m);
       generator_.generate(m, block_);
+      if (faults_.eeg) faults_.eeg(block_, eeg_samples_);
+      eeg_samples_ += m;
       bank_.push(block_);
       n -= m;
     }
@@ -335,6 +355,13 @@ class Trial {
     const int truth = bank_.real(family) ? 0 : true_label(family);
     const auto d = bank_.decide(family, truth, oracle_rng_);
     if (!d) return;
+    // A NaN or an infinity in the window (never in a sound run: the simulated EEG is finite) has
+    // also entered the family's streaming filters, so nothing it decides from now on could be
+    // trusted: the trial ends here as failed, and the run goes on with the next one.
+    if (d->decision.rejected) {
+      fail_trial("bci", "non-finite EEG reached the " + std::string(scenario::rakshit2020::to_string(family)) + " decoder");
+      return;
+    }
     const Time at = sim_.now() + Time::from_seconds_rounded(d->delay_s);
     const int label = d->decision.label;
     schedule_for_stage(at, Phase::decode, [this, family, label] { deliver(family, label); });
@@ -442,14 +469,24 @@ class Trial {
         voltages_[j] = f->at(now_s());   // the trace's voltage column
       }
     }
+    if (faults_.voltages) faults_.voltages(profiles_, now_s());
     const plant::StepResult r = arm_->advance_to(now_s(), std::span<const plant::VoltageProfile>(profiles_));
-    if (!r.ok) {
-      failed_ = true;
-      log_.record(sim_.now(), "arm", "failure", {subject_field(), trial_field(), {"reason", r.reason}});
-      close_row(MovementStatus::failed_with(r.reason));
-      bci_.done();
-      sim_.stop();
-    }
+    if (!r.ok) fail_trial("arm", r.reason);
+  }
+
+  // A fault the trial cannot go on from (the arm or its motors failed, the decoders met a
+  // non-finite window): the open movement ends as "failed: <reason>" and the trial stops; the
+  // run goes on with the next trial, which builds its own arm and decoder streams.
+  void fail_trial(const char* source, const std::string& reason) {
+    failed_ = true;
+    log_.record(sim_.now(), source, "failure", {subject_field(), trial_field(), {"reason", reason}});
+    // Between movements (e.g. in the lead-in, before the first one) no row is open: the failure is
+    // then an attempt without motion at the link the person would have chosen next, so that
+    // trials.csv shows every failed trial.
+    if (!row_open_) begin_row(next_link_joint());
+    close_row(MovementStatus::failed_with(reason));
+    bci_.done();
+    sim_.stop();
   }
 
   void control() {
@@ -587,6 +624,7 @@ class Trial {
   }
 
   const scenario::Scenario& sc_;
+  const TrialFaults& faults_;
   std::int64_t movement_base_;
   Strategy strategy_;
   std::uint64_t subject_, trial_;
@@ -604,6 +642,7 @@ class Trial {
   kernel::Simulator sim_;
   Time h_, control_period_, hop_, trace_every_;
   Eigen::MatrixXd block_;
+  std::int64_t eeg_samples_ = 0;  // recorded so far (TrialFaults::eeg's first_sample)
 
   std::vector<LinkTarget> links_;
   std::vector<double> voltages_;
@@ -623,8 +662,8 @@ class Trial {
 
 std::vector<MovementRow> run_closed_loop_trial(const scenario::Scenario& sc, std::uint64_t subject, std::uint64_t trial,
                                                const eeg::SubjectProfile& profile, const CalibratedDecoders* real, kernel::EventLog& log,
-                                               std::string* trace, std::int64_t movement_base) {
-  Trial t(sc, subject, trial, profile, real, log, trace, movement_base);
+                                               std::string* trace, std::int64_t movement_base, const TrialFaults& faults) {
+  Trial t(sc, subject, trial, profile, real, log, trace, movement_base, faults);
   return t.run();
 }
 

@@ -111,8 +111,10 @@ ControlAggregate aggregate(const std::vector<MovementRow>& rows) {
   a.json["overshoot_pct"] = summary_json(s_os, overshoot);
   a.json["settling_s"] = summary_json(s_ts.summary, settled);
   a.json["never_settled"] = s_ts.excluded;
-  // Success over every movement the person attempted (no selection / no motion count as failures).
-  a.json["success_pct"] = rows.empty() ? 0.0 : 100.0 * static_cast<double>(successes) / static_cast<double>(rows.size());
+  // Success over every movement the person attempted (no selection / no motion count as failures);
+  // null over no movement (a subject whose calibration failed), not a 0 % that looks measured.
+  a.success = rows.empty() ? 0.0 : 100.0 * static_cast<double>(successes) / static_cast<double>(rows.size());
+  a.json["success_pct"] = rows.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(a.success);
   a.json["movements"] = rows.size();
   a.json["movements_with_motion"] = counted;
   a.json["failed"] = failed;
@@ -124,7 +126,6 @@ ControlAggregate aggregate(const std::vector<MovementRow>& rows) {
   a.ess = summary_stat(s_ess, ess);
   a.overshoot = summary_stat(s_os, overshoot);
   a.settling = summary_stat(s_ts.summary, settled);
-  a.success = a.json["success_pct"].get<double>();
   a.movements = rows.size();
   a.with_motion = counted;
   a.failed = failed;
