@@ -15,6 +15,24 @@ endif()
 option(BCISIM_BUILD_TESTS "Build the GoogleTest suite and oracle tests" ON)
 option(BCISIM_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
 
+# Sanitizers (issue 17): -DBCISIM_SANITIZE=address,undefined builds everything instrumented;
+# scripts/sanitize builds it with clang and runs the tests under it. Any report aborts the test
+# (-fno-sanitize-recover), so a clean ctest means zero reports.
+set(BCISIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+# libFuzzer harnesses (tests/fuzz, clang only): the libraries get the fuzzer's coverage
+# instrumentation, the harnesses link libFuzzer's main. Implies nothing about BCISIM_SANITIZE.
+option(BCISIM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang)" OFF)
+if(BCISIM_SANITIZE)
+  add_compile_options(-fsanitize=${BCISIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=${BCISIM_SANITIZE})
+endif()
+if(BCISIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BCISIM_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++ cmake ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Determinism (DESIGN.md, "Randomness and reproducibility"): no fused multiply-add contraction,
 # never -ffast-math, Eigen single-threaded.
 add_compile_options(-ffp-contract=off)
@@ -84,4 +102,7 @@ add_subdirectory(engine/cli)
 if(BCISIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BCISIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -346,17 +346,20 @@ void wavedec(const Eigen::Ref<const Eigen::VectorXd>& x, const DiscreteWavelet& 
   const double* input = x.data();
   int n = static_cast<int>(x.size());
   for (int k = 1; k <= level; ++k) {
-    // Level k reads level k-1's approximation from one buffer and writes the other.
+    // Level k reads level k-1's approximation from one buffer and writes the other. A buffer
+    // serves levels of different lengths (buffer 0: levels 1, 3, ...), so it only ever grows and
+    // the level uses its head: resizing it to each level's length would reallocate it twice per
+    // call (found by the sanitizer build, whose allocator does not hand the freed block back).
     Eigen::VectorXd& approximation = workspace.buffer[(k - 1) % 2];
     Eigen::VectorXd& detail = out.details[static_cast<std::size_t>(level - k)];
     const int count = dwt_coefficient_count(n, wavelet.filter_length(), mode);
-    approximation.resize(count);  // no-op (no allocation) when the size is unchanged
-    detail.resize(count);
+    if (approximation.size() < count) approximation.resize(count);
+    detail.resize(count);  // no-op (no allocation) when the size is unchanged
     analysis_level(input, n, wavelet, mode, approximation.data(), detail.data());
     input = approximation.data();
     n = count;
   }
-  out.approximation = workspace.buffer[(level - 1) % 2];  // reuses out's buffer at equal size
+  out.approximation = workspace.buffer[(level - 1) % 2].head(n);  // reuses out's buffer at equal size
 }
 
 Eigen::VectorXd waverec(const WaveletDecomposition& decomposition, const DiscreteWavelet& wavelet,

@@ -112,7 +112,7 @@ struct WaveletDecomposition {
 
 // Caller-owned scratch for the cascade (two ping-pong approximation buffers). After the first call
 // with a given window length, wavelet and level, a reused workspace and decomposition make
-// wavedec allocation-free (Eigen's resize to the same size keeps the buffer).
+// wavedec allocation-free (each buffer keeps the largest length it has held; the levels use its head).
 struct WaveletWorkspace {
   Eigen::VectorXd buffer[2];
 };
