@@ -1,6 +1,7 @@
 #include "eeg_synth/edf_reader.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -30,11 +31,15 @@ class FieldCursor {
     double v = 0.0;
     const auto res = std::from_chars(first, s.data() + s.size(), v);
     if (res.ec != std::errc() || res.ptr != s.data() + s.size()) fail(what, "'" + s + "' is not a number");
+    // from_chars also reads "inf" and "nan", which no EDF field may hold (EDF 1992: ASCII decimals).
+    if (!std::isfinite(v)) fail(what, "'" + s + "' is not a finite number");
     return v;
   }
   std::int64_t integer(std::size_t width, const char* what) {
     const double v = number(width, what);
-    if (v != static_cast<double>(static_cast<std::int64_t>(v))) fail(what, "not an integer");
+    // An 8-character field holds at most 99999999; checked before the cast, which is undefined
+    // behaviour for a double beyond the integer's range.
+    if (std::fabs(v) > 1e15 || v != std::floor(v)) fail(what, "not an integer");
     return static_cast<std::int64_t>(v);
   }
   [[noreturn]] void fail(const char* what, const std::string& why) const {
@@ -52,7 +57,7 @@ double tal_number(const std::string& s, const std::filesystem::path& path) {
   std::size_t b = (!s.empty() && (s[0] == '+' || s[0] == '-')) ? 1 : 0;
   double v = 0.0;
   const auto res = std::from_chars(s.data() + b, s.data() + s.size(), v);
-  if (res.ec != std::errc() || res.ptr != s.data() + s.size() || s.size() == b)
+  if (res.ec != std::errc() || res.ptr != s.data() + s.size() || s.size() == b || !std::isfinite(v))
     throw std::runtime_error("read_edf: " + path.string() + ": bad TAL time '" + s + "'");
   return (b == 1 && s[0] == '-') ? -v : v;
 }
@@ -144,9 +149,14 @@ EdfRecording read_edf(const std::filesystem::path& path) {
     rec.ordinary_signals.push_back(static_cast<int>(i));
   }
   if (rec.record_count < 0) f.fail("number of data records", "-1 (file not closed by its writer)");
-  const auto expected = static_cast<std::size_t>(rec.header_bytes + rec.record_count * record_bytes);
-  if (bytes.size() < expected) f.fail("data records", "file shorter than the header announces");
+  // Compared by division: the product of two header fields can exceed 64 bits, and nothing may
+  // be allocated for records the file does not hold.
+  const auto data_bytes = static_cast<std::int64_t>(bytes.size()) - rec.header_bytes;
+  if (data_bytes < 0 || (rec.record_count > 0 && rec.record_count > data_bytes / record_bytes))
+    f.fail("data records", "file shorter than the header announces");
+  if (rec.record_duration_s < 0) f.fail("record duration", "negative");
   if (spr > 0 && rec.record_duration_s > 0) rec.fs_hz = static_cast<double>(spr) / rec.record_duration_s;
+  if (!std::isfinite(rec.fs_hz)) f.fail("record duration", "too short for a finite sampling rate");
 
   const auto channels = static_cast<Eigen::Index>(rec.ordinary_signals.size());
   const Eigen::Index samples = spr > 0 ? static_cast<Eigen::Index>(spr * rec.record_count) : 0;

@@ -131,8 +131,16 @@ std::string dir_name(const SweepPlan& plan, const SweepPoint& p, std::size_t poi
 }
 
 // load_scenario reports an error in the point's grid override at "--set[N]" (N counts the user's
-// --set options first); move it to the --grid option and the value's column there.
+// --set options first); move it to the --grid option and the value's column there. Each error of
+// a combined one is moved on its own (a bad user --set reported first must not keep a grid key's
+// error at a "--set[N]" the user never wrote: found by tests/fuzz/fuzz_overrides).
 ScenarioError locate_in_grid(const ScenarioError& e, const SweepPlan& plan, const SweepPoint& p) {
+  if (!e.errors().empty()) {
+    std::vector<ScenarioError> moved;
+    moved.reserve(e.errors().size());
+    for (const ScenarioError& part : e.errors()) moved.push_back(locate_in_grid(part, plan, p));
+    return ScenarioError::combined(moved);
+  }
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     const std::string set_name = set_option_name(plan.user_overrides.size() + a + 1);
     if (e.origin().file != set_name) continue;

@@ -1,5 +1,6 @@
 #include "engine/scenario/document_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -74,26 +75,61 @@ std::string read_text(const std::filesystem::path& file, const std::string& show
   return text.str();
 }
 
+// Counts the documents of a YAML stream and keeps where the second one's first node is. Not
+// YAML::LoadAll: in yaml-cpp 0.7 (Debian's) it loops forever on some malformed streams, adding a
+// null document per turn until memory runs out (jbeder/yaml-cpp#1319, fixed in 0.8; found by
+// tests/fuzz/fuzz_scenario_loader). The counting here stops at kMaxDocuments.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  static constexpr int kMaxDocuments = 100;
+  int documents = 0;
+  YAML::Mark second_document_node = YAML::Mark::null_mark();
+
+  void OnDocumentStart(const YAML::Mark&) override { ++documents; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (documents == 2 && second_document_node.is_null()) second_document_node = mark;
+  }
+};
+
 Tree parse_text(const std::string& text, const std::string& shown) {
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
+  int documents = 0;
+  YAML::Mark second_document = YAML::Mark::null_mark();
   try {
-    documents = YAML::LoadAll(text);
+    document = YAML::Load(text);  // the first document only
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentCounter counter;
+    while (documents < DocumentCounter::kMaxDocuments && parser.HandleNextDocument(counter)) ++documents;
+    second_document = counter.second_document_node;
   } catch (const YAML::Exception& error) {
     const Origin origin = error.mark.is_null()
                               ? Origin{shown, 1, 1}
                               : Origin{shown, error.mark.line + 1, error.mark.column + 1};
     throw ScenarioError::with_message(origin, "", "malformed YAML: " + error.msg + tab_hint(text, origin.line));
   }
-  if (documents.empty() || documents.front().IsNull()) {
+  if (documents == 0 || document.IsNull()) {
     throw ScenarioError(Origin{shown, 1, 1}, "", "a mapping of scenario keys at the top level",
                         "an empty document");
   }
-  if (documents.size() > 1) {
-    const Origin origin = tree_from_yaml(documents[1], MarkTranslation{shown}).origin;
+  if (documents > 1) {
+    const Origin origin = second_document.is_null() ? Origin{shown, 1, 1}
+                                                    : Origin{shown, second_document.line + 1, second_document.column + 1};
     throw ScenarioError(origin, "", "a single YAML document",
-                        std::to_string(documents.size()) + " documents");
+                        documents < DocumentCounter::kMaxDocuments ? std::to_string(documents) + " documents"
+                                                                   : "at least " + std::to_string(documents) + " documents");
   }
-  Tree tree = tree_from_yaml(documents.front(), MarkTranslation{shown});
+  Tree tree = tree_from_yaml(document, MarkTranslation{shown});
   if (tree.kind != Tree::Kind::kMap) {
     throw ScenarioError(tree.origin, "", "a mapping of scenario keys at the top level",
                         describe(tree));

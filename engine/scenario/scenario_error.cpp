@@ -36,6 +36,7 @@ ScenarioError ScenarioError::combined(const std::vector<ScenarioError>& errors) 
   ScenarioError e(Parts{first.origin_, first.key_path_, first.expected_, first.found_, first.message_});
   e.text_ = text;
   e.count_ = errors.size();
+  e.errors_ = errors;
   return e;
 }
 

@@ -24,6 +24,9 @@ class ScenarioError : public std::runtime_error {
   static ScenarioError combined(const std::vector<ScenarioError>& errors);
   static constexpr std::size_t kMaxReported = 20;
   std::size_t count() const { return count_; }  // errors it stands for (1 unless combined)
+  // The errors a combined() error stands for, in order (all of them, also those past
+  // kMaxReported); empty for a single error.
+  const std::vector<ScenarioError>& errors() const { return errors_; }
   const char* what() const noexcept override;
 
   const Origin& origin() const { return origin_; }
@@ -46,6 +49,7 @@ class ScenarioError : public std::runtime_error {
 
   Origin origin_;
   std::size_t count_ = 1;
+  std::vector<ScenarioError> errors_;  // combined(): the parts
   std::string text_;  // combined(): every error's line
   std::string key_path_;
   std::string expected_;

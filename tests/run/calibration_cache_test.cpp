@@ -11,6 +11,7 @@
 #include <iterator>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -123,6 +124,21 @@ TEST(CalibrationCache, NonJsonBytesAreReportedWithWhereTheyFail) {
   const auto [read, err] = read_capturing(file, kKey);
   EXPECT_FALSE(read.has_value());
   EXPECT_EQ(err, fault_line(file, "not JSON (parse error at byte 14 of 16)"));
+  std::filesystem::remove_all(dir);
+}
+
+// Syntax that parses but holds a number beyond a double: nlohmann throws out_of_range, not
+// parse_error, and that escaped the reader (found by tests/fuzz/fuzz_calibration_cache).
+TEST(CalibrationCache, ANumberBeyondADoubleIsReportedNotThrown) {
+  const auto dir = fresh_dir("overflow");
+  const auto file = dir / "mi_s0_0123456789abcdef.json";
+  spit(file, "{\"content\": {\"w\": 19e724}, \"format\": 6}\n");
+  std::optional<nlohmann::json> read;
+  std::string err;
+  ASSERT_NO_THROW(std::tie(read, err) = read_capturing(file, kKey));
+  EXPECT_FALSE(read.has_value());
+  EXPECT_EQ(err.rfind("bcisim: calibration cache: " + file.string() + ": not JSON nlohmann reads (", 0), 0u) << err;
+  EXPECT_NE(err.find("number overflow"), std::string::npos) << err;
   std::filesystem::remove_all(dir);
 }
 

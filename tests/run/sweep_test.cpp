@@ -18,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/run/sweep.hpp"
+#include "engine/scenario/scenario_error.hpp"
 #include "tests/run/cli_process.hpp"
 
 namespace fs = std::filesystem;
@@ -335,6 +337,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadSweep{"no_grid", "", "--grid"},
         BadSweep{"bad_jobs", "--grid analysis.gain=1 -j 0", "-j"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// Two independent errors, one in a --set and one in a --grid key, are both reported by
+// plan_sweep, each at its own option: the grid key's error must not keep the "--set[2]" of the
+// override the sweep made from it (found by tests/fuzz/fuzz_overrides; the CLI checks the user's
+// --set alone first, so through bcisim only the first shows).
+TEST(Sweep, ABadSetAndABadGridKeyAreEachLocatedAtTheirOwnOption) {
+  try {
+    (void)bcisim::run::plan_sweep(std::string(BCISIM_SOURCE_DIR) + "/scenarios/rakshit2020_proposed_oracle.yaml", {"rdsubjects.count=2"},
+                                  {"controller.lamsbda=0.25,0.5"});
+    ADD_FAILURE() << "plan_sweep accepted two bad keys";
+  } catch (const bcisim::scenario::ScenarioError& e) {
+    const std::string text = e.what();
+    EXPECT_EQ(e.count(), 2u) << text;
+    EXPECT_TRUE(std::regex_search(text, std::regex("(^|\n)--set\\[1\\]:1:1: rdsubjects: unknown key"))) << text;
+    EXPECT_TRUE(std::regex_search(text, std::regex("(^|\n)--grid\\[1\\]:1:12: controller.lamsbda: unknown key"))) << text;
+    EXPECT_EQ(text.find("--set[2]"), std::string::npos) << text;
+  }
+}
 
 // A sweep shipped as a scenario (sweep.grid): Table X's lambda sweep, on a small configuration
 // with perfect oracle decoders and the motors alone, gives one row per lambda with the control

@@ -209,6 +209,18 @@ TEST_F(ErrorsTest, TopLevelNotAMapping) {
             file() + ":1:1: expected a mapping of scenario keys at the top level, got just text");
 }
 
+// Streams on which yaml-cpp 0.7's LoadAll never returns, adding null documents until memory runs
+// out (jbeder/yaml-cpp#1319; the fuzzer's input was a shipped scenario with a stray "]"). The
+// loader reads the first document and counts the rest with a bound: each ends in a located
+// error, at once. A hang here is this test timing out.
+TEST_F(ErrorsTest, StreamsThatHangYamlCppsLoadAllEndInALocatedError) {
+  for (const char* text : {",\n", "\n,\n    ", "name: x\n, window_st]rt: 0.5}\n"}) {
+    const std::string message = load_error(text);
+    EXPECT_EQ(message.rfind(file() + ":", 0), 0u) << text << " -> " << message;
+    EXPECT_NE(message, "no error") << text;
+  }
+}
+
 TEST_F(ErrorsTest, MoreThanOneDocument) {
   EXPECT_EQ(load_error(std::string(kMinimal) + "---\nname: u\n"),
             file() + ":4:1: expected a single YAML document, got 2 documents");

@@ -57,6 +57,10 @@ std::string check_entry(const std::string& bytes, const std::string& key, nlohma
     // interrupted): say truncated then, and where it failed otherwise.
     if (e.byte >= bytes.size()) return "truncated (" + std::to_string(bytes.size()) + " bytes, the JSON is incomplete)";
     return "not JSON (parse error at byte " + std::to_string(e.byte) + " of " + std::to_string(bytes.size()) + ")";
+  } catch (const nlohmann::json::exception& e) {
+    // Valid syntax the parser still refuses, e.g. a number beyond a double ("1e999": out_of_range
+    // 406; found by tests/fuzz/fuzz_calibration_cache).
+    return std::string("not JSON nlohmann reads (") + e.what() + ")";
   }
   if (!entry.is_object()) return std::string("not a calibration cache entry (a JSON ") + entry.type_name() + ", not an object)";
   const auto format = entry.find("format");

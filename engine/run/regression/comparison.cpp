@@ -35,7 +35,7 @@ std::string read_text(const fs::path& file) {
 ordered_json read_json(const fs::path& file) {
   try {
     return ordered_json::parse(read_text(file));
-  } catch (const ordered_json::parse_error& e) {
+  } catch (const ordered_json::exception& e) {  // a syntax error, or a number beyond a double
     throw std::runtime_error(file.string() + " is not valid JSON: " + e.what());
   }
 }

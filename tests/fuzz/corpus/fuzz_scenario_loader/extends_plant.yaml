@@ -1,0 +1,4 @@
+extends: rakshit2020_plant.yaml
+name: variant
+plant:
+  gain: 2

@@ -1,0 +1,4 @@
+extends: base.yaml
+name: child
+step_response:
+  duration: 0

@@ -1,0 +1,2 @@
+name: b
+extends: cycle_a.yaml

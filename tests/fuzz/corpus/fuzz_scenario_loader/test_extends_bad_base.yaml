@@ -1,0 +1,2 @@
+extends: bad_base.yaml
+name: child

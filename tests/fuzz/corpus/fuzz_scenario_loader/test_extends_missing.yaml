@@ -1,0 +1,2 @@
+name: child
+extends: does_not_exist.yaml

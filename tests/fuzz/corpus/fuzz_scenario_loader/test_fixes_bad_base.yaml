@@ -1,0 +1,3 @@
+extends: bad_base.yaml
+analysis:
+  lambda: 0.5
