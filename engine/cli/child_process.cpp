@@ -3,10 +3,14 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <fstream>
 #include <string_view>
 #include <system_error>
@@ -82,12 +86,33 @@ pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::
   args.reserve(argv.size() + 1);
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The environment, with the parent's pid for die_with_parent() (replacing any inherited one).
+  const std::string parent_entry = std::string(kParentPidVariable) + "=" + std::to_string(::getpid());
+  std::vector<char*> env;
+  for (char** e = environ; *e != nullptr; ++e)
+    if (std::string_view(*e).substr(0, kParentPidVariable.size() + 1) != parent_entry.substr(0, kParentPidVariable.size() + 1)) env.push_back(*e);
+  env.push_back(const_cast<char*>(parent_entry.c_str()));
+  env.push_back(nullptr);
   pid_t pid = -1;
   const SpawnAttributes attributes;
-  if (const int rc = posix_spawn(&pid, args[0], actions.get(), attributes.get(), args.data(), environ); rc != 0) {
+  if (const int rc = posix_spawn(&pid, args[0], actions.get(), attributes.get(), args.data(), env.data()); rc != 0) {
     throw std::system_error(rc, std::generic_category(), "cannot start " + argv[0]);
   }
   return pid;
+}
+
+void die_with_parent() {
+  const char* value = std::getenv(std::string(kParentPidVariable).c_str());
+  if (value == nullptr || *value == '\0') return;
+  const pid_t parent = static_cast<pid_t>(std::strtol(value, nullptr, 10));
+  // SIGTERM, not SIGKILL: the child then stops as it does when a scheduler stops it, removing
+  // its staging folder (interrupts.hpp). The signal comes when the thread that spawned the child
+  // ends; sweep and regress spawn from their main thread.
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != parent) {  // the parent died before the request was made
+    std::cerr << "bcisim: the command that started this run (pid " << parent << ") is gone; stopping\n";
+    std::_Exit(128 + SIGTERM);
+  }
 }
 
 ChildExit wait_any_child() {

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bcisim::cli {
@@ -16,8 +17,18 @@ namespace bcisim::cli {
 std::filesystem::path current_executable();
 
 // Starts argv[0] with arguments argv, stdin from /dev/null, stdout and stderr into log_file
-// (created or truncated). The environment is inherited. Throws std::system_error.
+// (created or truncated). The environment is inherited, plus BCISIM_PARENT_PID (the caller's pid,
+// for die_with_parent()). Throws std::system_error.
 pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
+
+inline constexpr std::string_view kParentPidVariable = "BCISIM_PARENT_PID";
+
+// Called first thing in main(): a process started by spawn_logged() asks the kernel (Linux
+// PR_SET_PDEATHSIG) for SIGTERM when its parent dies, so that a sweep or a regress killed with
+// SIGKILL (which it cannot pass on) leaves no orphan run writing into its folder: the child
+// stops and removes its staging folder as on any SIGTERM. Does nothing in a process that
+// spawn_logged() did not start.
+void die_with_parent();
 
 struct ChildExit {
   pid_t pid = -1;

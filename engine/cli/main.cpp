@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "engine/cli/child_process.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/run/build_info.hpp"
 
@@ -38,6 +39,7 @@ const CLI::Validator kWritableFileFolder(
 // the order `bcisim --help` lists them, and the dispatch; each command's work is in its own file.
 int main(int argc, char** argv) {
   using namespace bcisim::cli;
+  die_with_parent();
   CLI::App app{"bcisim: deterministic discrete-event testbed for hybrid BCIs driving robot arms"};
   app.name("bcisim");
   app.require_subcommand(1);

@@ -8,7 +8,7 @@ target_compile_definitions(cli_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(cli_tests bcisim)
 
 # bcisim sweep end to end: rows per grid point, identical bytes whatever -j, resumption, bad grids.
-bcisim_test(sweep_tests SOURCES sweep_test.cpp LIBS nlohmann_json::nlohmann_json)
+bcisim_test(sweep_tests SOURCES sweep_test.cpp LIBS nlohmann_json::nlohmann_json bcisim_run)
 target_compile_definitions(sweep_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(sweep_tests bcisim)
 
@@ -24,6 +24,11 @@ add_subdirectory(regression)
 bcisim_test(cli_safety_tests SOURCES cli_safety_test.cpp)
 target_compile_definitions(cli_safety_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(cli_safety_tests bcisim)
+
+# Crash-consistent output: run, synth, evaluate and sweep killed with SIGKILL at many moments.
+bcisim_test(kill_survival_tests SOURCES kill_survival_test.cpp)
+target_compile_definitions(kill_survival_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
+add_dependencies(kill_survival_tests bcisim)
 
 # The metric catalog (what a sweep's --metrics is checked against) against the experiments' output.
 bcisim_test(metric_catalog_tests SOURCES metric_catalog_test.cpp LIBS bcisim_run bcisim_regression)
