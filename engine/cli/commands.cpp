@@ -125,7 +125,8 @@ int run_command(const RunArgs& args) {
       std::filesystem::remove_all(staging, ec);  // in case the run made a folder meanwhile
       std::_Exit(InterruptWatcher::exit_code(signo));
     });
-    const run::ExperimentOutput output = run::run_to_directory(all_experiments(), sc, out_dir, terminal_progress());
+    const run::ExperimentOutput output = run::run_to_directory(all_experiments(), sc, out_dir, terminal_progress(),
+                                                               run::locate_keys_in(args.scenario_file, args.set_overrides));
     std::cout << output.summary << "results in " << out_dir.string() << "\n";
   } catch (const scenario::ScenarioError& e) {
     // Bad input found only when the experiment builds its parts (a URDF that does not load).
