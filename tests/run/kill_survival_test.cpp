@@ -8,15 +8,21 @@
 //     uninterrupted sweep's; and killing the sweep's parent alone leaves no child running.
 // The kill moments are spread over 1.2 times the uninterrupted run's duration, measured first,
 // so the spread covers start-up, computing, writing and the rename whatever the machine's speed.
+// A run's duration varies with the machine's load (ctest runs other tests beside this one), so
+// the estimate follows the shortest run seen, and when fewer than half the kills landed before
+// the end, further kills are spread over 0.9 of that shortest run until half have (KillSpread).
 // Timing decides where each kill lands, not what is checked: every landing must pass.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -112,10 +118,62 @@ Reference reference_run(const std::vector<std::string>& args_without_out, const 
   return ref;
 }
 
-// The kill moment k of n, spread over (0, 1.2 T]: the first ones land in start-up, the last
-// ones at or after the end (then the run has finished and its output must be complete).
-std::chrono::microseconds kill_moment(int k, int n, double reference_s) {
-  return std::chrono::microseconds(static_cast<long long>(1e6 * 1.2 * reference_s * (k + 1) / n));
+// Where the kills land. Moments k = 0..kKillPoints-1 are spread over (0, 1.2 T]: the first ones
+// land in start-up, the last ones at or after the end (then the run has finished and its output
+// must be complete). T is the shortest duration seen (the reference run's, then every run that
+// ended on its own before its kill). If fewer than half the kills interrupted a run, up to
+// kKillPoints more are spread over (0, 0.9 T], so that a machine which got faster during the test
+// (a load that went away) still has most kills inside a run.
+class KillSpread {
+ public:
+  explicit KillSpread(double reference_s) : shortest_s_(reference_s) {}
+  bool another() const { return tried_ < kKillPoints || (interrupted_ < kKillPoints / 2 && tried_ < 2 * kKillPoints); }
+  std::chrono::microseconds next_moment() const {
+    const double fraction = tried_ < kKillPoints ? 1.2 * (tried_ + 1) / kKillPoints : 0.9 * (tried_ - kKillPoints + 1) / kKillPoints;
+    return std::chrono::microseconds(static_cast<long long>(1e6 * fraction * shortest_s_));
+  }
+  // One kill tried: whether it interrupted the run, or else the run's own duration.
+  void record(bool interrupted, double run_s) {
+    ++tried_;
+    if (interrupted) ++interrupted_;
+    else shortest_s_ = std::min(shortest_s_, run_s);
+  }
+  int tried() const { return tried_; }
+  int interrupted() const { return interrupted_; }
+
+ private:
+  double shortest_s_;
+  int tried_ = 0;
+  int interrupted_ = 0;
+};
+
+// Waits until `deadline` for `pid` to end; its exit code if it ended (reaped), else nothing.
+std::optional<int> ended_before(pid_t pid, std::chrono::steady_clock::time_point deadline) {
+  for (;;) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      if (WIFEXITED(status)) return WEXITSTATUS(status);
+      return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+}
+
+// Starts `args` in its own group and kills it (the group, or the leader alone) at the spread's
+// next moment unless it ended first. Records the landing; returns the exit code.
+int start_and_kill(KillSpread& spread, const std::vector<std::string>& args, const fs::path& dir, bool whole_group) {
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = start_in_group(args, dir);
+  const std::optional<int> ended = ended_before(pid, start + spread.next_moment());
+  if (ended) {
+    spread.record(false, seconds_since(start));
+    return *ended;
+  }
+  ::kill(whole_group ? -pid : pid, SIGKILL);
+  const int code = wait_for(pid);
+  spread.record(code == 128 + SIGKILL, seconds_since(start));
+  return code;
 }
 
 // Kills `args --out out` with SIGKILL at kKillPoints moments; after each, checks the contract,
@@ -130,19 +188,15 @@ void kill_at_many_points(const std::string& name, const std::vector<std::string>
   const Reference ref = reference_run(args_without_out, dir / "reference", dir);
   std::vector<std::string> args = args_without_out;
   args.insert(args.end(), {"--out", out.string()});
-  int landed_before_end = 0;
-  for (int k = 0; k < kKillPoints; ++k) {
-    SCOPED_TRACE(name + ": kill point " + std::to_string(k + 1) + " of " + std::to_string(kKillPoints));
+  KillSpread spread(ref.seconds);
+  while (spread.another()) {
+    SCOPED_TRACE(name + ": kill point " + std::to_string(spread.tried() + 1));
     if (with_earlier_run) {
       fs::remove_all(out);
       fs::copy(dir / "reference", out, fs::copy_options::recursive);
     }
-    const pid_t pid = start_in_group(args, dir);
-    std::this_thread::sleep_for(kill_moment(k, kKillPoints, ref.seconds));
-    ::kill(-pid, SIGKILL);
-    const int code = wait_for(pid);
-    if (code == 128 + SIGKILL) ++landed_before_end;
-    else EXPECT_EQ(code, 0) << "the run ended on its own, so it must have succeeded: " << slurp(dir / "stderr");
+    const int code = start_and_kill(spread, args, dir, true);
+    if (code != 128 + SIGKILL) EXPECT_EQ(code, 0) << "the run ended on its own, so it must have succeeded: " << slurp(dir / "stderr");
 
     // Absent, or complete and right; nothing else beside it but out.partial.
     if (fs::exists(out)) {
@@ -166,7 +220,8 @@ void kill_at_many_points(const std::string& name, const std::vector<std::string>
     fs::remove_all(out);
   }
   // The spread must have interrupted most runs, or it tested nothing.
-  EXPECT_GE(landed_before_end, kKillPoints / 2) << "most kills came after the run had ended";
+  EXPECT_GE(spread.interrupted(), kKillPoints / 2) << "most of the " << spread.tried() << " kills came after the run had ended";
+  std::printf("%s: %d kill points, %d interrupted a run\n", name.c_str(), spread.tried(), spread.interrupted());
   for (const auto& [key, value] : env) ::unsetenv(key.c_str());
 }
 
@@ -207,17 +262,16 @@ TEST(KillSurvival, AKilledSweepResumesToTheSameSweepCsvAndLeavesNoChildRunning) 
   const fs::path out = dir / "out";
   std::vector<std::string> args = base;
   args.insert(args.end(), {"--out", out.string()});
-  int interrupted = 0;
-  for (int k = 0; k < kKillPoints; ++k) {
-    SCOPED_TRACE("sweep: kill point " + std::to_string(k + 1) + " of " + std::to_string(kKillPoints));
+  KillSpread spread(reference_s);
+  while (spread.another()) {
+    const int k = spread.tried();
+    SCOPED_TRACE("sweep: kill point " + std::to_string(k + 1));
     fs::remove_all(out);
-    const pid_t pid = start_in_group(args, dir);
-    std::this_thread::sleep_for(kill_moment(k, kKillPoints, reference_s));
     // Even kill points: the whole group (a scheduler's cgroup kill). Odd: the parent alone,
     // after which its children must not go on writing into the sweep (they are told by the
     // kernel that their parent died, and stop as they do on SIGTERM).
-    ::kill(k % 2 == 0 ? -pid : pid, SIGKILL);
-    if (wait_for(pid) == 128 + SIGKILL) ++interrupted;
+    const int code = start_and_kill(spread, args, dir, k % 2 == 0);
+    if (code != 128 + SIGKILL) EXPECT_EQ(code, 0) << "the sweep ended on its own, so it must have succeeded: " << slurp(dir / "stderr");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (processes_with(out.string() + "/points") > 0 && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -236,7 +290,8 @@ TEST(KillSurvival, AKilledSweepResumesToTheSameSweepCsvAndLeavesNoChildRunning) 
     EXPECT_EQ(slurp(out / "sweep.json"), slurp(dir / "reference" / "sweep.json"));
     for (const auto& e : fs::directory_iterator(out / "points")) EXPECT_FALSE(e.path().string().ends_with(".partial")) << e.path();
   }
-  EXPECT_GE(interrupted, kKillPoints / 2) << "most kills came after the sweep had ended";
+  EXPECT_GE(spread.interrupted(), kKillPoints / 2) << "most of the " << spread.tried() << " kills came after the sweep had ended";
+  std::printf("sweep: %d kill points, %d interrupted it\n", spread.tried(), spread.interrupted());
 }
 
 TEST(Interrupts, ASigintStopsSynthAndASigtermStopsEvaluateEachWithItsExitCodeAndMessage) {
