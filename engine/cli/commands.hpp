@@ -42,8 +42,23 @@ struct SweepArgs {
   std::filesystem::path out_dir;
   int jobs = 1;        // points run at once, each in its own process
   bool force = false;  // recompute points whose directory is already complete; use an out_dir that is no sweep's
+  // One point at a time, for Slurm job arrays and GNU parallel (issue 18; engine/run/sweep.hpp):
+  bool plan = false;                   // --plan: write out_dir/sweep.json and points.txt, run nothing
+  std::optional<std::string> points;   // --point N / --points A-B: run only those (the plan in out_dir/sweep.json when no file)
+  std::optional<std::filesystem::path> collect_dir;  // --collect DIR: sweep.csv/sweep.json from DIR's complete points
 };
 int sweep_command(const SweepArgs& args);
+
+// bcisim cache warm: calibrates, into the calibration cache ($BCISIM_CACHE_DIR), every subject's
+// decoders that a scenario or each point of its sweep grid needs, once per distinct calibration,
+// so that the tasks of an array job read them instead of each calibrating the same subjects.
+struct CacheWarmArgs {
+  std::filesystem::path scenario_file;
+  std::vector<std::string> set_overrides;
+  std::vector<std::string> grid;  // default: the scenario's sweep.grid (none: the scenario alone)
+  int jobs = 0;                   // calibrations at once (threads); 0: the machine's cores
+};
+int cache_warm_command(const CacheWarmArgs& args);
 
 // bcisim regress: runs the regression suite (engine/run/regression) as `bcisim run` child
 // processes and compares each run with its committed baseline; --update rewrites the baselines.

@@ -89,16 +89,32 @@ int main(int argc, char** argv) {
 
   SweepArgs sweep_args;
   auto* sweep = app.add_subcommand("sweep", "Run a scenario at every point of a parameter grid; DIR/sweep.csv, one row per point");
-  sweep->add_option("file", sweep_args.scenario_file, "Scenario file (YAML)")->required();
+  sweep->add_option("file", sweep_args.scenario_file, "Scenario file (YAML); not with --collect, optional with --point (the plan in DIR)");
   sweep->add_option("--grid", sweep_args.grid, "Values of one key: --grid key.path=v1,v2,... (repeatable; the first varies slowest; "
                     "default: the scenario's sweep.grid)");
   sweep->add_option("--set", sweep_args.set_overrides, "Override a key for every point: --set key.path=value (repeatable)");
   sweep->add_option("--metrics", sweep_args.metrics,
                     "metrics.json key (prefix) whose numeric leaves become sweep.csv columns (repeatable; default: the scenario's sweep.metrics, control unless set)");
-  sweep->add_option("--out", sweep_args.out_dir, "Sweep directory: points/, logs/, sweep.csv, sweep.json")->required();
+  sweep->add_option("--out", sweep_args.out_dir, "Sweep directory: points/, logs/, sweep.csv, sweep.json (required but with --collect)");
   sweep->add_option("-j,--jobs", sweep_args.jobs, "Points run at once, each in its own process")->check(CLI::Range(1, 1024));
   sweep->add_flag("--force", sweep_args.force,
                   "Recompute points whose directory is already complete; use --out even when it holds something else than a sweep");
+  // One point at a time, for Slurm job arrays and GNU parallel (README "Sweeps on a cluster").
+  sweep->add_flag("--plan", sweep_args.plan, "Write DIR/sweep.json and DIR/points.txt (index, bcisim run command per point); run nothing");
+  auto* one_point = sweep->add_option("--point", sweep_args.points, "Run only point N (0-based) of the plan in DIR, unless complete");
+  auto* some_points = sweep->add_option("--points", sweep_args.points, "Run only points A-B (0-based, inclusive) of the plan in DIR");
+  one_point->excludes(some_points);
+  sweep->add_option("--collect", sweep_args.collect_dir,
+                    "Check that every point of the sweep in DIR is complete and write DIR/sweep.csv and sweep.json as a local sweep does");
+
+  CacheWarmArgs warm_args;
+  auto* cache = app.add_subcommand("cache", "The calibration cache ($BCISIM_CACHE_DIR, default results/.calibration_cache)");
+  cache->require_subcommand(1);
+  auto* warm = cache->add_subcommand("warm", "Calibrate every subject a scenario or its sweep grid needs into the cache, each once");
+  warm->add_option("file", warm_args.scenario_file, "Scenario file (YAML)")->required();
+  warm->add_option("--grid", warm_args.grid, "As bcisim sweep --grid (default: the scenario's sweep.grid)");
+  warm->add_option("--set", warm_args.set_overrides, "Override a key: --set key.path=value (repeatable)");
+  warm->add_option("-j,--jobs", warm_args.jobs, "Subjects calibrated at once (threads; default: the machine's cores)")->check(CLI::Range(1, 1024));
 
   RegressArgs regress_args;
   auto* regress = app.add_subcommand("regress",
@@ -162,6 +178,7 @@ int main(int argc, char** argv) {
   if (*subjects) return subjects_command(subjects_file, subjects_sets);
   if (*validate) return validate_command(validate_file, validate_sets);
   if (*sweep) return sweep_command(sweep_args);
+  if (*warm) return cache_warm_command(warm_args);
   if (*regress) return regress_command(regress_args);
   if (*schema) return schema_command();
   if (*root_locus) return analyze_root_locus_command(rl);

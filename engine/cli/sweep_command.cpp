@@ -1,6 +1,15 @@
 // `bcisim sweep`: the grid, its points and the summary files are engine/run/sweep.hpp; this file
 // decides which points to run, runs them as `bcisim run` child processes (at most -j at once),
 // and reports on stderr (notes, failures, progress on a terminal) and stdout (the final table).
+//
+// The same sweep can also be run one point at a time by another engine (issue 18: Slurm job
+// arrays, GNU parallel; README "Sweeps on a cluster"):
+//   --plan          writes DIR/sweep.json (every point "planned") and DIR/points.txt; runs nothing
+//   --point N       runs point N (--points A-B: A to B) of the plan in DIR/sweep.json, skipping a
+//                   complete one; a failure's reason goes to DIR/logs/<point>.failed
+//   --collect DIR   writes sweep.csv and sweep.json from the complete points, the bytes a local
+//                   sweep writes; exit 1 naming every point missing (or failed)
+// Each point is the same `bcisim run` child whichever engine starts it, so the bytes are the same.
 #include <signal.h>
 
 #include <algorithm>
@@ -215,15 +224,8 @@ void run_points(const run::SweepPlan& plan, const fs::path& out, const std::vect
   while ((next < todo.size() && !children.stopping()) || !running.empty()) {
     while (running.size() < jobs && next < todo.size() && !children.stopping()) {
       const run::SweepPoint& p = plan.points[todo[next++]];
-      // The points run side by side (-j); each child on one thread.
-      std::vector<std::string> argv{executable, "run", plan.scenario_file.string(), "--jobs", "1"};
-      for (const std::string& s : p.set_overrides) {
-        argv.emplace_back("--set");
-        argv.push_back(s);
-      }
-      argv.emplace_back("--out");
-      argv.push_back(run::point_dir(out, p).string());
-      argv.emplace_back("--force");  // DIR/points/ is the sweep's own: a point recomputed replaces whatever its folder holds
+      std::vector<std::string> argv{executable};
+      for (std::string& word : run::point_run_arguments(plan.scenario_file, p, out)) argv.push_back(std::move(word));
       try {
         running.emplace(children.spawn(argv, run::point_log(out, p)), p.index);
       } catch (const std::system_error& e) {
@@ -279,59 +281,278 @@ int write_summary(const run::SweepPlan& plan, const fs::path& out, const std::ve
 
 }  // namespace
 
-int sweep_command(const SweepArgs& args) {
+namespace {
+
+constexpr std::string_view kSweepEntries[] = {"points", "logs", "sweep.csv", "sweep.json", "points.txt"};
+// A range that selects no point: the grid expanded (the point count) with no scenario loaded.
+constexpr run::PointRange kNoPoint{1, 0};
+
+// The plan and the metric prefixes of FILE with the user's options (a local sweep, --plan, and
+// --point with FILE). Throws scenario::ScenarioError.
+struct PreparedSweep {
   run::SweepPlan plan;
   std::vector<std::string> metrics;
-  try {
-    // No --grid / --metrics: what the scenario file ships (sweep.grid, sweep.metrics), e.g.
-    // Table X's lambda sweep.
-    const scenario::Scenario shipped = scenario::load_scenario(args.scenario_file, args.set_overrides);
-    metrics = sweep_metrics(args, shipped);
-    std::vector<std::string> grid = args.grid;
-    if (grid.empty()) grid = shipped.sweep.grid;
-    if (grid.empty()) {
-      std::cerr << args.scenario_file.string() << ": sweep.grid: no --grid given and the scenario has no sweep.grid\n";
-      return kExitBadInput;
+};
+PreparedSweep prepare_sweep(const SweepArgs& args, std::optional<run::PointRange> only) {
+  // No --grid / --metrics: what the scenario file ships (sweep.grid, sweep.metrics), e.g.
+  // Table X's lambda sweep.
+  const scenario::Scenario shipped = scenario::load_scenario(args.scenario_file, args.set_overrides);
+  PreparedSweep prepared;
+  prepared.metrics = sweep_metrics(args, shipped);
+  std::vector<std::string> grid = args.grid;
+  if (grid.empty()) grid = shipped.sweep.grid;
+  if (grid.empty()) {
+    throw scenario::ScenarioError::with_message(scenario::Origin{args.scenario_file.string(), 0, 0}, "sweep.grid",
+                                                "no --grid given and the scenario has no sweep.grid");
+  }
+  prepared.plan = only ? run::plan_sweep_points(args.scenario_file, args.set_overrides, grid, *only)
+                       : run::plan_sweep(args.scenario_file, args.set_overrides, grid);
+  return prepared;
+}
+
+// The plan recorded in DIR/sweep.json (by --plan or a finished sweep), its points `only` loaded
+// (all when nullopt). plan.scenario_file is the file to load (under the planning folder when the
+// recorded path is relative); `recorded` gets the path as recorded, for sweep.json.
+PreparedSweep recorded_sweep(const fs::path& dir, std::optional<run::PointRange> only, fs::path* recorded = nullptr) {
+  const fs::path file = dir / "sweep.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw scenario::ScenarioError::with_message(scenario::Origin{file.string(), 0, 0}, "",
+                                                "no sweep plan here: run `bcisim sweep FILE [--grid ...] --out " + dir.string() + " --plan` first");
+  }
+  const run::SweepRequest request = run::read_sweep_request(file);
+  PreparedSweep prepared;
+  const fs::path scenario_file = run::scenario_to_load(request);
+  prepared.plan = only ? run::plan_sweep_points(scenario_file, request.user_overrides, request.grid_options, *only)
+                       : run::plan_sweep(scenario_file, request.user_overrides, request.grid_options);
+  prepared.metrics = request.metrics;
+  if (recorded != nullptr) *recorded = request.scenario_file;
+  return prepared;
+}
+
+// "--point N" / "--points A-B" against a plan of `count` points. Throws scenario::ScenarioError
+// located at the option.
+run::PointRange parse_point_range(const std::string& text, std::size_t count) {
+  const scenario::Origin at{"--point", 1, 1};
+  auto number = [&](std::string_view digits) {
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string_view::npos) {
+      throw scenario::ScenarioError(at, "--point/--points", "a point index N or a range A-B (0-based)", "'" + text + "'");
     }
-    plan = run::plan_sweep(args.scenario_file, args.set_overrides, grid);
+    return static_cast<std::size_t>(std::stoul(std::string(digits)));
+  };
+  const std::size_t dash = text.find('-');
+  run::PointRange r;
+  r.first = number(std::string_view(text).substr(0, dash));
+  r.last = dash == std::string::npos ? r.first : number(std::string_view(text).substr(dash + 1));
+  if (r.first > r.last) throw scenario::ScenarioError(at, "--point/--points", "a range A-B with A <= B", "'" + text + "'");
+  if (r.last >= count) {
+    throw scenario::ScenarioError(at, "--point/--points", "points of the plan, 0-" + std::to_string(count - 1) + " (" + std::to_string(count) + " points)",
+                                  "'" + text + "'");
+  }
+  return r;
+}
+
+// Runs the points `todo` of `plan` into `out`, stopping on SIGINT / SIGTERM; returns the exit
+// code of the interrupt, or 0 (the outcomes are in `outcomes`).
+int run_interruptibly(const run::SweepPlan& plan, const fs::path& out, const std::vector<std::size_t>& todo, std::size_t jobs,
+                      std::vector<run::PointOutcome>& outcomes, const char* how_to_resume) {
+  // SIGINT / SIGTERM: stop the running points (each removes its partial directory), start no
+  // more, keep the complete ones, say how to resume.
+  ChildGroup children;
+  const InterruptWatcher watcher([&children](int) { children.stop_all(SIGTERM); });
+  run_points(plan, out, todo, jobs, children, outcomes);
+  if (const int signo = watcher.received(); signo != 0) {
+    // Of the points this process had in hand (a worker of --points loads only its own).
+    std::size_t kept = 0, in_hand = 0;
+    for (const run::SweepPoint& p : plan.points) {
+      if (p.resolved_yaml.empty()) continue;
+      ++in_hand;
+      kept += run::point_state(out, p) == run::PointState::kComplete ? 1 : 0;
+    }
+    if (terminal_progress()) std::cerr << "\n";
+    std::cerr << "sweep: interrupted by " << signal_name(signo) << ": " << kept << " of " << in_hand << " points complete in " << (out / "points").string()
+              << " (kept); the points that were running were stopped and left nothing; " << how_to_resume << "\n";
+    return InterruptWatcher::exit_code(signo);
+  }
+  return 0;
+}
+
+std::string shell_quoted_path(const fs::path& path) { return run::shell_quoted(path.string()); }
+
+// --plan: DIR/sweep.json and DIR/points.txt.
+int plan_command(const SweepArgs& args, const PreparedSweep& prepared) {
+  const fs::path& out = args.out_dir;
+  fs::create_directories(out / "points");
+  fs::create_directories(out / "logs");
+  remove_if_present(out / "sweep.csv");
+  const fs::path executable = current_executable();
+  run::write_file_atomically(out / "points.txt",
+                             run::points_txt(prepared.plan, executable, fs::absolute(args.scenario_file), fs::absolute(out)));
+  run::write_file_atomically(out / "sweep.json", run::planned_sweep_json(prepared.plan, prepared.metrics, fs::current_path()));
+  std::size_t complete = 0;
+  for (const run::SweepPoint& p : prepared.plan.points) complete += run::point_state(out, p) == run::PointState::kComplete ? 1 : 0;
+  std::cout << "sweep of " << args.scenario_file.string() << ": " << prepared.plan.points.size() << " points planned in " << out.string() << " ("
+            << complete << " already complete)\n"
+            << "  the points: " << (out / "points.txt").string() << " (index, then the exact bcisim run command)\n"
+            << "  run point N: " << shell_quoted_path(executable) << " sweep --out " << shell_quoted_path(fs::absolute(out)) << " --point N\n"
+            << "  then:        " << shell_quoted_path(executable) << " sweep --collect " << shell_quoted_path(fs::absolute(out)) << "\n";
+  return kExitOk;
+}
+
+// --point / --points: those points of the plan, each skipped when complete.
+int points_command(const SweepArgs& args, const PreparedSweep& prepared, run::PointRange range) {
+  const fs::path& out = args.out_dir;
+  const run::SweepPlan& plan = prepared.plan;
+  fs::create_directories(out / "points");
+  fs::create_directories(out / "logs");
+  std::vector<std::size_t> todo;
+  for (std::size_t i = range.first; i <= range.last; ++i) {
+    const run::SweepPoint& p = plan.points[i];
+    const run::PointState state = run::point_state(out, p);
+    if (state == run::PointState::kComplete && !args.force) {
+      std::cerr << "sweep: point " << p.dir_name << " is complete, not re-run (--force recomputes it)\n";
+      continue;
+    }
+    if (state == run::PointState::kStale) {
+      std::cerr << "sweep: " << run::point_dir(out, p).string() << " holds a run of another scenario; recomputing it\n";
+    }
+    todo.push_back(i);
+  }
+  std::vector<run::PointOutcome> outcomes(plan.points.size(), run::PointOutcome{true, {}});
+  const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(args.jobs), std::max<std::size_t>(todo.size(), 1));
+  if (const int interrupted = run_interruptibly(plan, out, todo, jobs, outcomes, "run the same command again to resume."); interrupted != 0) {
+    return interrupted;
+  }
+  std::size_t failed = 0;
+  for (const std::size_t i : todo) {
+    const run::SweepPoint& p = plan.points[i];
+    const fs::path record = run::point_failure_file(out, p);
+    if (outcomes[i].ok) {
+      remove_if_present(record);
+    } else {
+      ++failed;
+      run::write_file_atomically(record, outcomes[i].failure + "\n");
+    }
+  }
+  std::cout << "sweep points " << range.first << "-" << range.last << " of " << plan.points.size() << ": " << todo.size() << " run, "
+            << (range.last - range.first + 1 - todo.size()) << " already complete, " << failed << " failed\n";
+  return failed == 0 ? kExitOk : kExitRunFailed;
+}
+
+// --collect DIR: the summary of a sweep whose points other processes ran.
+int collect_command(const fs::path& dir) {
+  fs::path recorded_scenario;
+  PreparedSweep prepared = recorded_sweep(dir, std::nullopt, &recorded_scenario);
+  run::SweepPlan& plan = prepared.plan;
+  std::vector<run::PointOutcome> outcomes(plan.points.size(), run::PointOutcome{true, {}});
+  std::vector<std::string> missing;
+  for (const run::SweepPoint& p : plan.points) {
+    switch (run::point_state(dir, p)) {
+      case run::PointState::kComplete: break;
+      case run::PointState::kStale: missing.push_back(p.dir_name + " (holds a run of another scenario)"); break;
+      case run::PointState::kMissing: {
+        std::ifstream record(run::point_failure_file(dir, p));
+        std::string reason;
+        if (record && std::getline(record, reason) && !reason.empty()) {
+          outcomes[p.index] = run::PointOutcome{false, reason};  // failed: listed in sweep.csv, as a local sweep does
+        } else {
+          missing.push_back(p.dir_name + " (not run, or still running)");
+        }
+        break;
+      }
+    }
+  }
+  if (!missing.empty()) {
+    std::cerr << "sweep: " << missing.size() << " of " << plan.points.size() << " points of " << dir.string() << " are not complete:\n";
+    for (const std::string& m : missing) std::cerr << "  " << m << "\n";
+    std::cerr << "sweep: no sweep.csv written; run those points (bcisim sweep --out " << dir.string() << " --point N) and collect again\n";
+    return kExitRunFailed;
+  }
+  for (const run::SweepPoint& p : plan.points) {
+    if (!outcomes[p.index].ok) std::cerr << "sweep: point " << p.dir_name << " failed: " << outcomes[p.index].failure << "\n";
+  }
+  plan.scenario_file = recorded_scenario;  // sweep.json names the file as the user gave it
+  remove_if_present(dir / "sweep.csv");
+  return write_summary(plan, dir, outcomes, prepared.metrics);
+}
+
+// The whole sweep on this machine, -j points at a time, resuming complete points.
+int local_sweep(const SweepArgs& args, const PreparedSweep& prepared) {
+  const run::SweepPlan& plan = prepared.plan;
+  const fs::path& out = args.out_dir;
+  const std::size_t total = plan.points.size();
+  fs::create_directories(out / "points");
+  fs::create_directories(out / "logs");
+  remove_if_present(out / "sweep.csv");
+  remove_if_present(out / "sweep.json");
+
+  const std::vector<std::size_t> todo = points_to_run(plan, out, args.force);
+  const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(args.jobs), std::max<std::size_t>(todo.size(), 1));
+  if (!todo.empty()) std::cerr << "sweep: running " << todo.size() << " of " << total << " points, " << jobs << " at a time\n";
+
+  // Every point starts as "complete" (skipped ones are); those that run get their own outcome.
+  std::vector<run::PointOutcome> outcomes(total, run::PointOutcome{true, {}});
+  if (const int interrupted = run_interruptibly(plan, out, todo, jobs, outcomes, "no sweep.csv. Run the same command again to resume.");
+      interrupted != 0) {
+    return interrupted;
+  }
+  return write_summary(plan, out, outcomes, prepared.metrics);
+}
+
+}  // namespace
+
+int sweep_command(const SweepArgs& args) {
+  // Which mode, and are its arguments there (bad input: exit 2 before anything is written).
+  const bool has_file = !args.scenario_file.empty();
+  auto usage = [](const std::string& what) {
+    std::cerr << "bcisim sweep: " << what << "\n";
+    return kExitBadInput;
+  };
+  if (args.collect_dir) {
+    if (has_file || !args.out_dir.empty() || args.plan || args.points || !args.grid.empty() || !args.set_overrides.empty() || !args.metrics.empty()) {
+      return usage("--collect DIR reads everything from DIR/sweep.json: give it alone");
+    }
+  } else if (args.out_dir.empty()) {
+    return usage("--out DIR is required");
+  } else if (args.plan && args.points) {
+    return usage("--plan runs nothing and --point runs points: give one of them");
+  } else if (!has_file && !args.points) {
+    return usage("a scenario FILE is required (only --point and --collect read the plan from the sweep directory)");
+  } else if (!has_file && (!args.grid.empty() || !args.set_overrides.empty() || !args.metrics.empty())) {
+    return usage("--grid, --set and --metrics go with a scenario FILE; --point without FILE runs the plan in " + args.out_dir.string() +
+                 "/sweep.json as planned");
+  }
+
+  try {
+    if (args.collect_dir) return collect_command(*args.collect_dir);
+
+    PreparedSweep prepared;
+    std::optional<run::PointRange> range;
+    if (args.points && !has_file) {
+      // A worker of an array job: the point's scenario only, from the recorded plan (it knows
+      // the point count without loading any scenario).
+      const PreparedSweep grid_only = recorded_sweep(args.out_dir, kNoPoint);
+      range = parse_point_range(*args.points, grid_only.plan.points.size());
+      prepared = recorded_sweep(args.out_dir, range);
+    } else if (args.points) {
+      const PreparedSweep grid_only = prepare_sweep(args, kNoPoint);
+      range = parse_point_range(*args.points, grid_only.plan.points.size());
+      prepared = prepare_sweep(args, range);
+    } else {
+      prepared = prepare_sweep(args, std::nullopt);
+    }
+    if (!args.points) {
+      if (!accept_output_target(args.out_dir, run::inspect_output_target(args.out_dir, kSweepEntries, "sweep"), args.force,
+                                "resuming the earlier sweep there")) {
+        return kExitBadInput;
+      }
+    }
+    if (args.plan) return plan_command(args, prepared);
+    if (range) return points_command(args, prepared, *range);
+    return local_sweep(args, prepared);
   } catch (const scenario::ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
-  }
-  const fs::path& out = args.out_dir;
-  const std::size_t total = plan.points.size();
-  static constexpr std::string_view kSweepEntries[] = {"points", "logs", "sweep.csv", "sweep.json"};
-  if (!accept_output_target(out, run::inspect_output_target(out, kSweepEntries, "sweep"), args.force, "resuming the earlier sweep there")) {
-    return kExitBadInput;
-  }
-
-  try {
-    fs::create_directories(out / "points");
-    fs::create_directories(out / "logs");
-    remove_if_present(out / "sweep.csv");
-    remove_if_present(out / "sweep.json");
-
-    const std::vector<std::size_t> todo = points_to_run(plan, out, args.force);
-    const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(args.jobs), std::max<std::size_t>(todo.size(), 1));
-    if (!todo.empty()) std::cerr << "sweep: running " << todo.size() << " of " << total << " points, " << jobs << " at a time\n";
-
-    // Every point starts as "complete" (skipped ones are); those that run get their own outcome.
-    std::vector<run::PointOutcome> outcomes(total, run::PointOutcome{true, {}});
-    // SIGINT / SIGTERM: stop the running points (each removes its partial directory), start no
-    // more, keep the complete ones, say how to resume.
-    ChildGroup children;
-    const InterruptWatcher watcher([&children](int) { children.stop_all(SIGTERM); });
-    run_points(plan, out, todo, jobs, children, outcomes);
-    if (const int signo = watcher.received(); signo != 0) {
-      std::size_t kept = 0;
-      for (const run::SweepPoint& p : plan.points) kept += run::point_state(out, p) == run::PointState::kComplete ? 1 : 0;
-      if (terminal_progress()) std::cerr << "\n";
-      std::cerr << "sweep: interrupted by " << signal_name(signo) << ": " << kept << " of " << total << " points complete in "
-                << (out / "points").string() << " (kept); the points that were running were stopped and left nothing; "
-                << "no sweep.csv. Run the same command again to resume.\n";
-      return InterruptWatcher::exit_code(signo);
-    }
-    return write_summary(plan, out, outcomes, metrics);
   } catch (const std::exception& e) {
     std::cerr << "bcisim: sweep failed: " << e.what() << "\n";
     return kExitRunFailed;

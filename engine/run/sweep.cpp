@@ -1,6 +1,8 @@
 #include "engine/run/sweep.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <set>
@@ -193,8 +195,11 @@ std::vector<GridAxis> parse_grid(const std::vector<std::string>& options) {
 
 std::string grid_override(const GridAxis& axis, std::size_t value_index) { return axis.key + "=" + axis.values[value_index]; }
 
-SweepPlan plan_sweep(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
-                     const std::vector<std::string>& grid_options) {
+namespace {
+
+// plan_sweep and plan_sweep_points: the whole grid, loading the scenarios of the points in `load`.
+SweepPlan expand_sweep(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
+                       const std::vector<std::string>& grid_options, PointRange load) {
   SweepPlan plan;
   plan.scenario_file = scenario_file;
   plan.user_overrides = user_overrides;
@@ -223,15 +228,29 @@ SweepPlan plan_sweep(const fs::path& scenario_file, const std::vector<std::strin
     }
     p.set_overrides = user_overrides;
     for (std::size_t a = 0; a < plan.axes.size(); ++a) p.set_overrides.push_back(grid_override(plan.axes[a], p.value_index[a]));
-    try {
-      p.resolved_yaml = scenario::resolved_yaml(scenario::load_scenario(scenario_file, p.set_overrides));
-    } catch (const ScenarioError& e) {
-      throw locate_in_grid(e, plan, p);
+    if (i >= load.first && i <= load.last) {
+      try {
+        p.resolved_yaml = scenario::resolved_yaml(scenario::load_scenario(scenario_file, p.set_overrides));
+      } catch (const ScenarioError& e) {
+        throw locate_in_grid(e, plan, p);
+      }
     }
     p.dir_name = dir_name(plan, p, count);
     plan.points.push_back(std::move(p));
   }
   return plan;
+}
+
+}  // namespace
+
+SweepPlan plan_sweep(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
+                     const std::vector<std::string>& grid_options) {
+  return expand_sweep(scenario_file, user_overrides, grid_options, PointRange{0, kMaxPoints});
+}
+
+SweepPlan plan_sweep_points(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
+                            const std::vector<std::string>& grid_options, PointRange selected) {
+  return expand_sweep(scenario_file, user_overrides, grid_options, selected);
 }
 
 fs::path point_dir(const fs::path& sweep_dir, const SweepPoint& point) { return sweep_dir / "points" / point.dir_name; }
@@ -318,7 +337,25 @@ std::string to_csv(const SweepTable& table) {
   return out;
 }
 
-std::string sweep_json(const SweepPlan& plan, const SweepTable& table, const std::vector<std::string>& metric_prefixes) {
+namespace {
+
+// A location in `text` of byte `offset`, 1-based line and column (for a JSON error).
+Origin origin_of_byte(const fs::path& file, const std::string& text, std::size_t offset) {
+  Origin o{file.string(), 1, 1};
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++o.line;
+      o.column = 1;
+    } else {
+      ++o.column;
+    }
+  }
+  return o;
+}
+
+// sweep_json's layout, the points' statuses and the summary given.
+nlohmann::ordered_json sweep_json_layout(const SweepPlan& plan, const std::vector<std::string>& metric_prefixes,
+                                         const std::function<std::string(std::size_t)>& status) {
   using nlohmann::ordered_json;
   ordered_json j;
   j["scenario"] = plan.scenario_file.string();
@@ -328,19 +365,24 @@ std::string sweep_json(const SweepPlan& plan, const SweepTable& table, const std
   j["grid"] = std::move(grid);
   j["metrics"] = metric_prefixes;
   ordered_json points = ordered_json::array();
-  std::size_t failed = 0;
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     const SweepPoint& p = plan.points[i];
     ordered_json values = ordered_json::object();
     for (std::size_t a = 0; a < plan.axes.size(); ++a) values[plan.axes[a].key] = plan.value(p, a);
-    const PointOutcome& outcome = table.outcomes[i];
-    if (!outcome.ok) ++failed;
-    points.push_back({{"index", p.index},
-                      {"dir", (fs::path("points") / p.dir_name).string()},
-                      {"values", std::move(values)},
-                      {"status", outcome.ok ? std::string("ok") : "failed: " + outcome.failure}});
+    points.push_back({{"index", p.index}, {"dir", (fs::path("points") / p.dir_name).string()}, {"values", std::move(values)}, {"status", status(i)}});
   }
   j["points"] = std::move(points);
+  return j;
+}
+
+}  // namespace
+
+std::string sweep_json(const SweepPlan& plan, const SweepTable& table, const std::vector<std::string>& metric_prefixes) {
+  nlohmann::ordered_json j = sweep_json_layout(plan, metric_prefixes, [&](std::size_t i) {
+    const PointOutcome& outcome = table.outcomes[i];
+    return outcome.ok ? std::string("ok") : "failed: " + outcome.failure;
+  });
+  const auto failed = static_cast<std::size_t>(std::count_if(table.outcomes.begin(), table.outcomes.end(), [](const PointOutcome& o) { return !o.ok; }));
   j["summary"] = {{"points", plan.points.size()}, {"ok", plan.points.size() - failed}, {"failed", failed}};
   return j.dump(2) + "\n";
 }
@@ -358,5 +400,112 @@ void write_file_atomically(const fs::path& path, std::string_view contents) {
   fs::rename(temporary, path, ec);
   if (ec) throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string() + ": " + ec.message());
 }
+
+
+std::string planned_sweep_json(const SweepPlan& plan, const std::vector<std::string>& metric_prefixes, const fs::path& working_directory) {
+  nlohmann::ordered_json j = sweep_json_layout(plan, metric_prefixes, [](std::size_t) { return std::string("planned"); });
+  j["summary"] = {{"points", plan.points.size()}, {"planned", plan.points.size()}};
+  j["working_directory"] = working_directory.string();
+  return j.dump(2) + "\n";
+}
+
+SweepRequest read_sweep_request(const fs::path& file) {
+  const std::string text = read_file(file);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw ScenarioError::with_message(origin_of_byte(file, text, e.byte > 0 ? e.byte - 1 : 0), "",
+                                      std::string("not the JSON of a sweep plan (") + e.what() + ")");
+  }
+  auto fail = [&](const std::string& key, const std::string& expected) {
+    return ScenarioError(Origin{file.string(), 1, 1}, key, expected, "something else or nothing (is this a bcisim sweep.json?)");
+  };
+  auto strings = [&](const nlohmann::json& node, const std::string& key) {
+    std::vector<std::string> out;
+    if (!node.is_array()) throw fail(key, "a list of strings");
+    for (const auto& item : node) {
+      if (!item.is_string()) throw fail(key, "a list of strings");
+      out.push_back(item.get<std::string>());
+    }
+    return out;
+  };
+  if (!j.is_object()) throw fail("", "a JSON object");
+  SweepRequest r;
+  if (!j.contains("scenario") || !j["scenario"].is_string()) throw fail("scenario", "the scenario file (a string)");
+  r.scenario_file = j["scenario"].get<std::string>();
+  r.user_overrides = strings(j.contains("set") ? j["set"] : nlohmann::json(), "set");
+  r.metrics = strings(j.contains("metrics") ? j["metrics"] : nlohmann::json(), "metrics");
+  if (!j.contains("grid") || !j["grid"].is_array() || j["grid"].empty()) throw fail("grid", "a list of {key, values}");
+  for (std::size_t a = 0; a < j["grid"].size(); ++a) {
+    const nlohmann::json& axis = j["grid"][a];
+    const std::string where = "grid[" + std::to_string(a) + "]";
+    if (!axis.is_object() || !axis.contains("key") || !axis["key"].is_string()) throw fail(where + ".key", "a key path (a string)");
+    const std::vector<std::string> values = strings(axis.contains("values") ? axis["values"] : nlohmann::json(), where + ".values");
+    // The values were split on commas outside brackets and quotes, so joined with commas they
+    // split back into the same values.
+    std::string option = axis["key"].get<std::string>() + "=";
+    for (std::size_t v = 0; v < values.size(); ++v) {
+      if (v > 0) option += ',';
+      option += values[v];
+    }
+    r.grid_options.push_back(std::move(option));
+  }
+  if (j.contains("working_directory")) {
+    if (!j["working_directory"].is_string()) throw fail("working_directory", "a folder (a string)");
+    r.working_directory = j["working_directory"].get<std::string>();
+  }
+  return r;
+}
+
+fs::path scenario_to_load(const SweepRequest& request) {
+  if (request.scenario_file.is_absolute() || request.working_directory.empty()) return request.scenario_file;
+  return request.working_directory / request.scenario_file;
+}
+
+std::vector<std::string> point_run_arguments(const fs::path& scenario_file, const SweepPoint& point, const fs::path& sweep_dir) {
+  // The points run side by side (-j, or one per task of an array job); each child on one thread.
+  std::vector<std::string> args{"run", scenario_file.string(), "--jobs", "1"};
+  for (const std::string& s : point.set_overrides) {
+    args.emplace_back("--set");
+    args.push_back(s);
+  }
+  args.emplace_back("--out");
+  args.push_back(point_dir(sweep_dir, point).string());
+  args.emplace_back("--force");  // DIR/points/ is the sweep's own: a point recomputed replaces whatever its folder holds
+  return args;
+}
+
+std::string shell_quoted(std::string_view word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || std::string_view("_./=:,+%@-").find(c) != std::string_view::npos;
+  });
+  if (plain) return std::string(word);
+  std::string quoted = "'";
+  for (const char c : word) {
+    if (c == '\'') quoted += "'\\''";  // close the quotes, an escaped quote, reopen
+    else quoted += c;
+  }
+  quoted += '\'';
+  return quoted;
+}
+
+std::string points_txt(const SweepPlan& plan, const fs::path& executable, const fs::path& scenario_file, const fs::path& sweep_dir) {
+  std::string text;
+  for (const SweepPoint& p : plan.points) {
+    std::string command = shell_quoted(executable.string());
+    for (const std::string& word : point_run_arguments(scenario_file, p, sweep_dir)) {
+      command += ' ';
+      command += shell_quoted(word);
+    }
+    text += std::to_string(p.index);
+    text += '\t';
+    text += command;
+    text += '\n';
+  }
+  return text;
+}
+
+fs::path point_failure_file(const fs::path& sweep_dir, const SweepPoint& point) { return sweep_dir / "logs" / (point.dir_name + ".failed"); }
 
 }  // namespace bcisim::run

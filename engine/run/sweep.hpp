@@ -64,6 +64,55 @@ struct SweepPlan {
 SweepPlan plan_sweep(const std::filesystem::path& scenario_file, const std::vector<std::string>& user_overrides,
                      const std::vector<std::string>& grid_options);
 
+// The points [first, last] of a plan (0-based, inclusive), for a worker that runs only those:
+// the grid is expanded whole (every point's index, values and directory), but only the selected
+// points' scenarios are loaded (the others' resolved_yaml stays empty), so that one task of a
+// 10 000-point array job does not load 10 000 scenarios. Throws as plan_sweep.
+struct PointRange {
+  std::size_t first = 0;
+  std::size_t last = 0;
+};
+SweepPlan plan_sweep_points(const std::filesystem::path& scenario_file, const std::vector<std::string>& user_overrides,
+                            const std::vector<std::string>& grid_options, PointRange selected);
+
+// What a sweep was asked (issue 18: the sweep run one point at a time by Slurm or GNU parallel):
+// everything --plan, --point and --collect need to rebuild the same plan. It is read back from
+// DIR/sweep.json, which --plan writes with every point "planned" and a sweep writes when done.
+struct SweepRequest {
+  std::filesystem::path scenario_file;      // as given on the command line (sweep.json's "scenario")
+  std::vector<std::string> user_overrides;  // the user's --set
+  std::vector<std::string> grid_options;    // "key=v1,v2,...", rebuilt from sweep.json's grid
+  std::vector<std::string> metrics;         // the metric prefixes of sweep.csv
+  // Where a relative scenario_file is found: the folder --plan ran in (only a planned
+  // sweep.json records it; empty: the current folder).
+  std::filesystem::path working_directory;
+};
+// Reads DIR/sweep.json. Throws scenario::ScenarioError located in that file (a JSON error at
+// its line and column; a missing or mistyped key at 1:1 with the key's name).
+SweepRequest read_sweep_request(const std::filesystem::path& sweep_json_file);
+// The scenario file to load for `request`: scenario_file, under working_directory if relative.
+std::filesystem::path scenario_to_load(const SweepRequest& request);
+
+// DIR/sweep.json as --plan writes it: sweep_json's layout with every point's status "planned",
+// the summary {"points": N, "planned": N} and the planning folder ("working_directory").
+std::string planned_sweep_json(const SweepPlan& plan, const std::vector<std::string>& metric_prefixes,
+                               const std::filesystem::path& working_directory);
+
+// The arguments of the `bcisim run` child that computes `point` into point_dir(sweep_dir, point)
+// (after the executable): what a sweep starts for the point and what DIR/points.txt lists.
+std::vector<std::string> point_run_arguments(const std::filesystem::path& scenario_file, const SweepPoint& point,
+                                             const std::filesystem::path& sweep_dir);
+// DIR/points.txt: one line per point, "<index>\t<the point's bcisim run command>", the command
+// a POSIX shell runs as it is (words single-quoted where needed), with absolute paths.
+std::string points_txt(const SweepPlan& plan, const std::filesystem::path& executable, const std::filesystem::path& scenario_file,
+                       const std::filesystem::path& sweep_dir);
+// A word as a POSIX shell reads it back: as is when it holds only [A-Za-z0-9_./=:,+%@-], else in single quotes.
+std::string shell_quoted(std::string_view word);
+
+// Why a point run by `bcisim sweep --point` failed, kept for --collect: DIR/logs/<dir>.failed
+// holds the reason (one line), written when the point fails and removed when it succeeds.
+std::filesystem::path point_failure_file(const std::filesystem::path& sweep_dir, const SweepPoint& point);
+
 // The `key=value` text of the point's value on one axis, as given to `bcisim run --set`.
 std::string grid_override(const GridAxis& axis, std::size_t value_index);
 

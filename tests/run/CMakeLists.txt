@@ -26,6 +26,9 @@ target_compile_definitions(cli_safety_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bc
 add_dependencies(cli_safety_tests bcisim)
 
 # Crash-consistent output: run, synth, evaluate and sweep killed with SIGKILL at many moments.
+bcisim_test(sweep_one_point_tests SOURCES sweep_one_point_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(sweep_one_point_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
+add_dependencies(sweep_one_point_tests bcisim)
 bcisim_test(kill_survival_tests SOURCES kill_survival_test.cpp)
 target_compile_definitions(kill_survival_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(kill_survival_tests bcisim)

@@ -1,5 +1,6 @@
 #include "engine/run/decoding/calibration_cache.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -136,7 +137,15 @@ void write_cached(const std::filesystem::path& file, const std::string& key, con
   const nlohmann::json entry{{"format", kCalibrationCacheFormat}, {"key", key}, {"sha256", sha256_hex(content.dump())}, {"content", content}};
   std::error_code error;
   std::filesystem::create_directories(file.parent_path(), error);
-  const std::filesystem::path temp = file.string() + ".partial." + std::to_string(::getpid());  // sweeps run in parallel
+  // A name of this process's own: the points of a sweep, and the tasks of an array job on many
+  // hosts sharing one cache folder, may write the same entry at once. Each writes whole bytes
+  // (the same ones: a calibration is deterministic) under its own name and renames it over the
+  // entry, an atomic replacement, so a reader sees the old file or a new one, never half of one.
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  static std::atomic<unsigned> writes{0};  // and of this thread's own within the process
+  const std::filesystem::path temp =
+      file.string() + ".partial." + host + "." + std::to_string(::getpid()) + "." + std::to_string(writes.fetch_add(1));
   {
     std::ofstream out(temp, std::ios::binary);
     if (!out) return;

@@ -12,5 +12,6 @@ bcisim_library(bcisim_rakshit2020
   movement_record.cpp
   closed_loop_trial.cpp
   closed_loop_experiment.cpp
+  calibration_warmup.cpp
   experiments.cpp)
 target_link_libraries(bcisim_rakshit2020 PUBLIC bcisim_run bcisim_run_decoding bcisim_control_rakshit2020 bcisim_arm bcisim_plant)
