@@ -8,8 +8,9 @@
 #   slurm:    start a single-node Slurm cluster on 127.0.0.1 in a temporary directory
 #             (scripts/slurm/local-cluster: munged, slurmctld, slurmd of Debian's slurm-wlm),
 #             run the sweep through scripts/slurm/submit --max-running 2 --wait (job array +
-#             afterok collect job), compare; delete one point and resubmit the planned
-#             directory: only that point is recomputed, with the same bytes; stop the cluster.
+#             afterok collect job), compare; again with task 3 cancelled: submit --wait exits 1
+#             naming point 3, no sweep.csv; resubmitting the planned directory recomputes only
+#             point 3, and the result compares; stop the cluster.
 #             Needs root (slurmd): exits 77 (ctest: Skipped) otherwise.
 #   parallel: plan, run points.txt through GNU parallel -j 2 with a joblog, collect, compare;
 #             run again with --resume (parallel runs nothing), then delete one point and run
@@ -43,8 +44,10 @@ done
 tmp=$(mktemp -d /tmp/bcisim-cluster.XXXXXX)
 chmod 0711 "$tmp"  # munged wants the directories above its socket searchable by all
 cluster=$tmp/cluster
+submit_pid=
 cleanup() {
   local rc=$?
+  [[ -n "$submit_pid" ]] && kill "$submit_pid" 2>/dev/null  # a submit --wait still polling
   if [[ -f "$cluster/slurm.conf" ]]; then
     if ((rc != 0)); then
       for f in "$cluster"/log/slurmctld.log "$cluster"/log/slurmd.log "$tmp"/slurm/logs/*.out "$tmp"/slurm/collect.log; do
@@ -109,14 +112,36 @@ if [[ "$mode" == slurm ]]; then
   compare "$d"
   ls "$d"/logs/slurm-*_*.out >/dev/null || fail "no task logs in $d/logs"
 
-  # Resubmitting the planned directory after losing a point recomputes that point only.
+  # A task that does not complete (here: cancelled while pending, as a preempted or killed task
+  # would be) leaves the collect job cancelled (afterok, --kill-on-invalid-dep) and submit --wait
+  # exits 1 naming the point; resubmitting the planned directory recomputes that point only.
+  d=$tmp/slurm-cancel
+  "$src/scripts/slurm/submit" --max-running 2 --wait --bcisim "$bcisim" "$d" "$scenario" "${grid[@]}" \
+    >"$tmp/submit.out" 2>"$tmp/submit.err" &
+  submit_pid=$!
+  for ((i = 0; i < 300; i++)); do
+    [[ -s "$tmp/submit.out" ]] && break
+    sleep 0.1
+  done
+  read -r array _ <"$tmp/submit.out" || fail "submit printed no job ids: $(cat "$tmp/submit.err")"
+  # Task 3 cannot start before task 0 or 1 has ended (--max-running 2).
+  scancel "${array}_3"
+  rc=0
+  wait "$submit_pid" || rc=$?
+  submit_pid=
+  cat "$tmp/submit.err" >&2
+  ((rc == 1)) || fail "submit --wait exited $rc with a cancelled task, expected 1"
+  grep -q "point 3 (task ${array}_3): CANCELLED" "$tmp/submit.err" || fail "submit --wait did not name the cancelled point 3"
+  [[ ! -e "$d/sweep.csv" ]] || fail "a sweep.csv was written although point 3 never ran"
+  timing "submit --wait with task 3 cancelled (exit 1)"
   before=$(snapshot "$d")
-  victim=$(cd "$d/points" && ls | sed -n 3p)
-  rm -rf "${d:?}/points/$victim"
+  victim=$(cd "$d/points" && find . -mindepth 1 -maxdepth 1 -name '003_*' -printf '%P\n')
+  [[ -z "$victim" ]] || fail "point 3 ran although its task was cancelled"
   "$src/scripts/slurm/submit" --max-running 2 --wait --bcisim "$bcisim" "$d" >/dev/null ||
     fail "the resubmission exited $?"
-  timing "resubmit with one point deleted (--wait)"
+  timing "resubmit the planned directory (--wait)"
   after=$(snapshot "$d")
+  victim=$(cd "$d/points" && find . -mindepth 1 -maxdepth 1 -name '003_*' -printf '%P\n')
   diff <(without "$victim" <<<"$before") <(without "$victim" <<<"$after") >&2 ||
     fail "the resubmission rewrote complete points (name inode mtime above)"
   compare "$d"
