@@ -116,7 +116,7 @@ Tree parse_text(const std::string& text, const std::string& shown) {
     const Origin origin = error.mark.is_null()
                               ? Origin{shown, 1, 1}
                               : Origin{shown, error.mark.line + 1, error.mark.column + 1};
-    throw ScenarioError::with_message(origin, "", "malformed YAML: " + error.msg + tab_hint(text, origin.line));
+    throw ScenarioError::with_message(origin, "", "malformed YAML: " + printable(error.msg) + tab_hint(text, origin.line));
   }
   if (documents == 0 || document.IsNull()) {
     throw ScenarioError(Origin{shown, 1, 1}, "", "a mapping of scenario keys at the top level",

@@ -1,5 +1,6 @@
 #include "engine/scenario/overrides.hpp"
 
+#include <algorithm>
 #include <yaml-cpp/yaml.h>
 
 #include "engine/scenario/scenario_error.hpp"
@@ -46,9 +47,12 @@ Override parse_override(std::string_view text, int index) {
     result.value = tree_from_yaml(value, MarkTranslation{file, value_column - 1},
                                   std::string(key_text));
   } catch (const YAML::Exception& error) {
-    const int column = value_column + (error.mark.is_null() ? 0 : error.mark.column);
+    // yaml-cpp's mark may lie past the value (at a NUL, or the end of the stream): the column is
+    // kept within the option's text, 1 .. its length + 1.
+    const int mark = error.mark.is_null() || error.mark.line > 0 ? 0 : error.mark.column;
+    const int column = std::min(value_column + mark, static_cast<int>(text.size()) + 1);
     throw ScenarioError::with_message(Origin{file, 1, column}, std::string(key_text),
-                                      "malformed YAML value: " + error.msg);
+                                      "malformed YAML value: " + printable(error.msg));
   }
   // The empty value ("key=") has no mark; give it the value's column.
   if (result.value.kind == Tree::Kind::kNull) result.value.origin = Origin{file, 1, value_column};

@@ -128,7 +128,7 @@ void Reader::reject_if_unknown(const MapEntry& entry, const std::vector<std::str
     bool known = false;
     for (const std::string& name : allowed) known = known || name == entry.key;
     if (known) return;
-    std::string message = "unknown key '" + entry.key + "'";
+    std::string message = "unknown key '" + printable(entry.key) + "'";
     if (std::optional<std::string> match = closest_match(entry.key, allowed)) {
       message += " (did you mean '" + *match + "'?)";
     } else {

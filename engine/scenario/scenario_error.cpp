@@ -8,7 +8,7 @@ namespace {
 
 std::string compose(const Origin& origin, const std::string& key_path, const std::string& message) {
   std::string text = to_string(origin) + ": ";
-  if (!key_path.empty()) text += key_path + ": ";
+  if (!key_path.empty()) text += printable(key_path) + ": ";  // a key may hold a newline
   return text + message;
 }
 
@@ -49,5 +49,30 @@ ScenarioError::ScenarioError(Parts parts)
       expected_(std::move(parts.expected)),
       found_(std::move(parts.found)),
       message_(std::move(parts.message)) {}
+
+std::string printable(std::string_view text) {
+  std::string out;
+  std::size_t shown = 0;
+  for (const char c : text) {
+    if (shown == kMaxQuotedLength) {
+      out += "...";
+      break;
+    }
+    ++shown;
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\r') out += "\\r";
+    else if (byte < 0x20 || byte == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0x0f];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 }  // namespace bcisim::scenario

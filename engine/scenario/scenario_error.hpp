@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/scenario/origin.hpp"
@@ -56,5 +57,12 @@ class ScenarioError : public std::runtime_error {
   std::string found_;
   std::string message_;
 };
+
+// Text from the input as it may appear inside a one-line message: a control character (a newline
+// of a multi-line YAML string, a NUL) written as \n, \t or \xHH, and text longer than
+// kMaxQuotedLength cut with "...". Every error is one line per error (fuzzed contract,
+// tests/fuzz), whatever the input held.
+inline constexpr std::size_t kMaxQuotedLength = 200;
+std::string printable(std::string_view text);
 
 }  // namespace bcisim::scenario

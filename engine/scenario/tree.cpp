@@ -99,8 +99,14 @@ std::string describe(const Tree& node) {
     case Tree::Kind::kNull:
       return "nothing (null)";
     case Tree::Kind::kScalar:
-      if (node.quoted) return "\"" + node.scalar + "\"";
-      return node.scalar;
+      // Escaped and cut: a multi-line or binary scalar must not split the message (printable()).
+      if (!node.quoted) return printable(node.scalar);
+      {
+        std::string quoted = "\"";  // appended, not "\"" + s: GCC 12's -Wrestrict misfires on that
+        quoted += printable(node.scalar);
+        quoted += '"';
+        return quoted;
+      }
     case Tree::Kind::kSequence:
       return "a list";
     case Tree::Kind::kMap:

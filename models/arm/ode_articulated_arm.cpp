@@ -33,6 +33,10 @@ constexpr double kMaxServoRateRadS = 1e4;
 constexpr double kMaxBodyRateRadS = 1e4;
 constexpr double kMaxBodySpeedMS = 1e4;
 constexpr double kMaxGravityMS2 = 1e3;   // about 100 g: nothing on Earth's surface needs more
+// A body's centre of mass farther than this from the root is refused: no arm is a kilometre
+// long, and ODE's step loses every digit of a body at 1e44 m (its quaternion goes to NaN inside
+// dWorldStep: fuzz_urdf_loader, tests/arm/data/far_mesh_link.urdf).
+constexpr double kMaxReachM = 1e3;
 
 std::string number(double v) {
   char text[32];
@@ -104,7 +108,17 @@ OdeArticulatedArm::OdeArticulatedArm(RobotDescription robot, const Options& opti
   locked_rad_.assign(robot_.joints.size(), 0.0);
 }
 
-OdeArticulatedArm::~OdeArticulatedArm() = default;
+OdeArticulatedArm::~OdeArticulatedArm() {
+  if (!broken_.empty() && world_ && threading_) {
+    // ODE failed inside a step (an OdeError thrown from within dWorldStep): the threading
+    // implementation still holds the jobs of that step, and freeing it would trip ODE's own
+    // assertion (m_job_list == NULL) in its destructor, i.e. abort(). It is detached from the
+    // world and left allocated instead: one small object per such failure, which only an ODE
+    // internal error (itself refused by build() where it can be foreseen) produces.
+    dWorldSetStepThreadingImplementation(world_.get(), nullptr, nullptr);
+    (void)threading_.release();
+  }
+}
 
 OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
     const RobotDescription& robot, std::span<const double> initial_positions_rad,
@@ -153,9 +167,13 @@ OrError<std::unique_ptr<OdeArticulatedArm>> OdeArticulatedArm::build(
     a.locked_rad_[*j] = initial_positions_rad[*j];
   }
   if (!a.library_.ok()) return Result::failure("ODE initialisation (dInitODE2) failed");
-  if (auto why = a.create_world(options)) return Result::failure(*why);
-  if (auto why = a.create_bodies(initial_positions_rad)) return Result::failure(*why);
-  if (auto why = a.create_hinges(initial_positions_rad)) return Result::failure(*why);
+  try {
+    if (auto why = a.create_world(options)) return Result::failure(*why);
+    if (auto why = a.create_bodies(initial_positions_rad)) return Result::failure(*why);
+    if (auto why = a.create_hinges(initial_positions_rad)) return Result::failure(*why);
+  } catch (const OdeError& e) {
+    return Result::failure(where + "ODE refused the arm: " + e.what());
+  }
   return Result::success(std::move(arm));
 }
 
@@ -218,6 +236,9 @@ std::optional<std::string> OdeArticulatedArm::create_bodies(std::span<const doub
     dBodyID b = body.handle.get();
     dBodySetMass(b, &mass);
     const Eigen::Vector3d com_world = root_pose * m.com_m;
+    if (!(com_world.norm() <= kMaxReachM))
+      return where + "link " + name + ": its centre of mass is " + number(com_world.norm()) + " m from the root, beyond " + number(kMaxReachM) +
+             " m (not an arm ODE can step)";
     dBodySetPosition(b, com_world.x(), com_world.y(), com_world.z());
     dMatrix3 rot;
     const Eigen::Matrix3d rr = root_pose.linear();
@@ -404,6 +425,7 @@ double OdeArticulatedArm::inertia_bound_kg_m2(std::size_t joint) const {
 }
 
 std::optional<std::string> OdeArticulatedArm::step(double h_s) {
+  if (!broken_.empty()) return broken_;
   if (!(h_s > 0.0) || !std::isfinite(h_s)) return std::string("ODE step length must be > 0");
   // Refused before anything changes: a servo rate ODE cannot step (see kMaxServoRateRadS).
   for (const Hinge& h : hinges_) {
@@ -434,9 +456,16 @@ std::optional<std::string> OdeArticulatedArm::step(double h_s) {
     dJointSetAMotorParam(m, dParamVel2, h.tilt_axis_2.dot(tilt) / h_s);
     dJointSetAMotorParam(m, dParamVel3, (h.target_rad - h.position_rad) / h_s);
   }
-  if (dWorldStep(world_.get(), h_s) == 0) {
-    undo();
-    return std::string("dWorldStep failed (out of memory)");
+  try {
+    if (dWorldStep(world_.get(), h_s) == 0) {
+      undo();
+      return std::string("dWorldStep failed (out of memory)");
+    }
+  } catch (const OdeError& e) {
+    // ODE stopped inside the step (e.g. a quaternion it could not normalise: the bodies' state
+    // overflowed within the step): the world is left mid-step, so this arm steps no more.
+    broken_ = std::string("ODE step failed: ") + e.what();
+    return broken_;
   }
 
   std::vector<Reading>& readings = step_readings_;

@@ -107,6 +107,9 @@ class OdeArticulatedArm {
   // (an absurd or NaN target) is refused before the step; a step whose result is not finite or
   // leaves a body faster than 1e4 rad/s or 1e4 m/s is undone (the bodies restored to their state
   // before it). Either way the reason is returned and the arm stays at its last good state.
+  // An error ODE raises inside the step (ode_library.hpp, OdeError) is returned too, as
+  // "ODE step failed: ..."; the world is then left mid-step, and every later step returns the
+  // same reason.
   std::optional<std::string> step(double h_s);
 
   // Torque (N·m) the joint must supply to hold the current pose against gravity: minus the
@@ -169,6 +172,8 @@ class OdeArticulatedArm {
     Eigen::Vector3d tilt_axis_2 = Eigen::Vector3d::UnitY();
     Eigen::Matrix3d zero_rotation = Eigen::Matrix3d::Identity();
   };
+
+  std::string broken_;  // why ODE failed inside a step (this arm steps no more), or empty
 
   OdeArticulatedArm(RobotDescription robot, const Options& options);
   // A leveled hinge's angle in (-pi, pi] (its child's turn about the world axis) and rate.

@@ -1,7 +1,10 @@
 #include "models/arm/ode_library.hpp"
 
+#include <ode/error.h>
 #include <ode/odeinit.h>
 
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
 
 namespace bcisim::arm {
@@ -20,10 +23,23 @@ LibraryState& library_state() {
   return state;
 }
 
+// ODE's error and debug handlers (dError, dDebug) must not return (ODE aborts if they do); this
+// one throws, so the ODE call fails where it was made. ODE is C++ inside, compiled with
+// exceptions, so the exception unwinds through its frames to our caller.
+[[noreturn]] void throw_ode_error(int number, const char* format, va_list arguments) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, format, arguments);
+  throw OdeError("ODE error " + std::to_string(number) + ": " + text);
+}
+
 bool acquire() {
   LibraryState& s = library_state();
   std::lock_guard<std::mutex> lock(s.mutex);
-  if (s.users == 0) s.initialised = dInitODE2(0) != 0;
+  if (s.users == 0) {
+    s.initialised = dInitODE2(0) != 0;
+    dSetErrorHandler(&throw_ode_error);
+    dSetDebugHandler(&throw_ode_error);
+  }
   ++s.users;
   return s.initialised && dAllocateODEDataForThread(dAllocateMaskAll) != 0;
 }

@@ -10,7 +10,20 @@
 //
 // Each construction also calls dAllocateODEDataForThread(dAllocateMaskAll) for the calling
 // thread (cheap when already done). Build an arm on the thread that steps it.
+#include <stdexcept>
+#include <string>
+
 namespace bcisim::arm {
+
+// What ODE reports through its error and debug handlers: an internal assertion (a body's
+// quaternion that cannot be normalised, say, once a step has driven it to NaN) or a misuse of its
+// API. ODE's own handlers print the message and call abort(), which no trial could survive, so
+// the first OdeLibrary installs handlers that throw this instead (found by fuzz_urdf_loader,
+// issue 17). An ODE call that threw leaves its world unusable: the caller discards it.
+class OdeError : public std::runtime_error {
+ public:
+  explicit OdeError(const std::string& what) : std::runtime_error(what) {}
+};
 
 class OdeLibrary {
  public:

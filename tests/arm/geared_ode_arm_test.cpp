@@ -2,6 +2,7 @@
 // gears to the ODE Jaco j2n6s300. DESIGN.md's tests of the coupling: halving h changes link
 // trajectories by < 0.1 % of the move; energy in = stored + dissipated within 1 %.
 #include <gtest/gtest.h>
+#include <ode/odemath.h>
 
 #include <array>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "models/arm/jaco_j2n6s300.hpp"
 #include "models/arm/ode_articulated_arm.hpp"
 #include "models/arm/robot_description.hpp"
+#include "models/arm/ode_library.hpp"
 
 namespace bcisim::arm {
 namespace {
@@ -468,6 +470,33 @@ TEST(OdeArticulatedArm, AStepThatWouldExplodeIsRefusedOrUndoneWithItsReason) {
 // The failure stays (a later step returns it), and no accessor returns a NaN or an infinity.
 // An absurd gravity, whose constraint forces could overflow inside ODE, is refused when the arm is
 // built.
+TEST(OdeArticulatedArm, ABodyBeyondAnyArmsReachIsRefusedBeforeOdeStepsIt) {
+  // tests/arm/data/far_mesh_link.urdf (from fuzz_urdf_loader): a mesh 2.2e44 m from its joint.
+  // ODE's first step drove its quaternion to NaN and ODE's assertion in dNormalize4 called abort().
+  auto robot = load_robot_description(std::string(BCISIM_SOURCE_DIR) + "/tests/arm/data/far_mesh_link.urdf", {});
+  ASSERT_TRUE(robot) << robot.error;
+  auto built = OdeArticulatedArm::build(*robot.value, std::vector<double>(robot.value->joints.size(), 0.0), {});
+  ASSERT_FALSE(built);
+  EXPECT_NE(built.error.find("far_mesh_link.urdf: link far: its centre of mass is 2.2"), std::string::npos) << built.error;
+  EXPECT_NE(built.error.find(" m from the root, beyond 1000 m (not an arm ODE can step)"), std::string::npos) << built.error;
+}
+
+TEST(OdeLibrary, AnOdeInternalErrorIsAnExceptionNotAnAbort) {
+  // The same assertion as the finding above, raised directly: ODE's handlers would print it and
+  // call abort(); the ones OdeLibrary installs throw OdeError, which OdeArticulatedArm::step
+  // returns as "ODE step failed: ..." (and build() as "ODE refused the arm: ...").
+  const OdeLibrary library;
+  ASSERT_TRUE(library.ok());
+  dVector4 zero = {0.0, 0.0, 0.0, 0.0};
+  try {
+    dNormalize4(zero);
+    FAIL() << "no OdeError";
+  } catch (const OdeError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("ODE error ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Normalize4"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GearedOdeArm, AnExplodingArmFailsWithItsReasonAndNoNaN) {
   struct Case {
     double volts;

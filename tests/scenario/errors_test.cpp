@@ -221,6 +221,20 @@ TEST_F(ErrorsTest, StreamsThatHangYamlCppsLoadAllEndInALocatedError) {
   }
 }
 
+TEST_F(ErrorsTest, AMultiLineStringWhereTheScenarioShouldBeIsReportedOnOneLine) {
+  // From a fuzz_scenario_loader finding (issue 17): a document that is one multi-line string gave
+  // "expected a mapping ..., got <the string>" with the string's newlines in the message.
+  const std::string message = load_error("\"first line\n\n  second line\tand a tab\"\n");
+  EXPECT_EQ(message, file() + ":1:1: expected a mapping of scenario keys at the top level, got \"first line\\nsecond line\\tand a tab\"");
+  // A key with a newline in it, and a long value, stay on one line; the value is cut.
+  const std::string key = load_error(std::string(kMinimal) + "\"plant\\nx\": 1\n");
+  EXPECT_EQ(key.find('\n'), std::string::npos) << key;
+  EXPECT_NE(key.find("unknown key 'plant\\nx'"), std::string::npos) << key;
+  const std::string long_value = load_error(std::string(kMinimal) + "seed: " + std::string(500, '7') + "x\n");
+  EXPECT_NE(long_value.find(std::string(200, '7') + "..."), std::string::npos) << long_value;
+  EXPECT_EQ(long_value.find(std::string(201, '7')), std::string::npos) << long_value;
+}
+
 TEST_F(ErrorsTest, MoreThanOneDocument) {
   EXPECT_EQ(load_error(std::string(kMinimal) + "---\nname: u\n"),
             file() + ":4:1: expected a single YAML document, got 2 documents");

@@ -71,6 +71,19 @@ TEST_F(OverridesTest, MissingEquals) {
             "--set[1]:1:1: expected key.path=value, got \"analysis.gain\" (no '=')");
 }
 
+TEST_F(OverridesTest, AMalformedValueEndingInANulIsLocatedWithinTheOptionOnOneLine) {
+  // From a fuzz_overrides finding (issue 17): yaml-cpp put the error's mark two columns past the
+  // end of the value (at the NUL), and its message held the raw control character.
+  const std::string set("controller.lambda=\"\\\x04\"\x01", 23);
+  const std::string message = load_error({set});
+  EXPECT_EQ(message.rfind("--set[1]:1:", 0), 0u) << message;
+  const int column = std::stoi(message.substr(std::string("--set[1]:1:").size()));
+  EXPECT_GE(column, 19);
+  EXPECT_LE(column, static_cast<int>(set.size()) + 1) << message;
+  EXPECT_NE(message.find("malformed YAML value"), std::string::npos) << message;
+  for (const char c : message) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << message;
+}
+
 TEST_F(OverridesTest, EmptyKey) {
   EXPECT_EQ(load_error({"seed=2", "=3"}), "--set[2]:1:1: expected a key path before '=', got nothing");
 }
