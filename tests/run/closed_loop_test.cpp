@@ -21,20 +21,13 @@
 #include "engine/run/decoding/online_decoding.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
+#include "tests/run/metrics_checks.hpp"
 
 using namespace bcisim;
 
 namespace {
 
-// Floating-point values of a metrics tree that are NaN or infinite. (nlohmann::json stores them as
-// numbers but dumps them as null, so searching the text for "nan" could never fail.)
-int non_finite_numbers(const nlohmann::ordered_json& j) {
-  if (j.is_number_float()) return std::isfinite(j.get<double>()) ? 0 : 1;
-  int n = 0;
-  if (j.is_structured())
-    for (const auto& child : j) n += non_finite_numbers(child);
-  return n;
-}
+using run_test::non_finite_numbers;
 
 std::string scenario_file(const std::string& name) { return std::string(BCISIM_SOURCE_DIR) + "/scenarios/" + name; }
 

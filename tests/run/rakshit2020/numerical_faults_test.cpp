@@ -21,20 +21,13 @@
 #include "engine/run/rakshit2020/experiments.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
+#include "tests/run/metrics_checks.hpp"
 
 using namespace bcisim;
 
 namespace {
 
-// Floating-point leaves of a metrics tree that are NaN or infinite. (nlohmann::json keeps them as
-// numbers but writes them as null, so searching the dump for "nan" could never fail.)
-int non_finite_numbers(const nlohmann::ordered_json& j) {
-  if (j.is_number_float()) return std::isfinite(j.get<double>()) ? 0 : 1;
-  int n = 0;
-  if (j.is_structured())
-    for (const auto& child : j) n += non_finite_numbers(child);
-  return n;
-}
+using run_test::non_finite_numbers;
 
 struct Row {
   int subject = 0, trial = 0;
