@@ -27,10 +27,13 @@ add_subdirectory(arm)
 add_subdirectory(control)
 add_subdirectory(run)
 # The Python oracle and lint tests check figures and source text, which instrumentation does not
-# change: the sanitizer build (scripts/sanitize) leaves them to the normal build.
+# change, and the cluster tests check that Slurm and GNU parallel give the bytes of a local sweep
+# (the same bcisim code as tests/run's sweep tests): the sanitizer build (scripts/sanitize)
+# leaves them to the normal build.
 if(NOT BCISIM_SANITIZE)
   add_subdirectory(oracle)
   add_subdirectory(lint)
+  add_subdirectory(cluster)
 endif()
 if(BCISIM_BUILD_BENCH)
   add_subdirectory(bench)
