@@ -1,6 +1,6 @@
 # Example workflow for a hosted CI (GitHub Actions): the same command as .ci/run, on the Debian
 # release bcisim is built and baselined on, with the regression reports published:
-#   - build/regress/report.md (GCC) and build-clang/regress/report.md (clang) on the job's
+#   - build/regress/report.md (GCC) and build-sanitize/regress/report.md (clang, ASan + UBSan) on the job's
 #     summary page;
 #   - build/regress/junit.xml as test results (one test case per regression scenario, one
 #     failure per regressed value);
@@ -24,7 +24,7 @@ jobs:
       - name: Regression reports on the summary page
         if: always()
         run: |
-          for report in build/regress/report.md build-clang/regress/report.md; do
+          for report in build/regress/report.md build-sanitize/regress/report.md; do
             if [ -f "$report" ]; then
               echo "### $report" >> "$GITHUB_STEP_SUMMARY"
               cat "$report" >> "$GITHUB_STEP_SUMMARY"
@@ -43,5 +43,5 @@ jobs:
           name: regress
           path: |
             build/regress
-            build-clang/regress
+            build-sanitize/regress
           if-no-files-found: ignore

@@ -8,8 +8,8 @@ namespace {
 
 std::string compose(const Origin& origin, const std::string& key_path, const std::string& message) {
   std::string text = to_string(origin) + ": ";
-  if (!key_path.empty()) text += printable(key_path) + ": ";  // a key may hold a newline
-  return text + message;
+  if (!key_path.empty()) text += single_line(key_path) + ": ";  // a key may hold a newline
+  return text + single_line(message);
 }
 
 }  // namespace
@@ -50,11 +50,13 @@ ScenarioError::ScenarioError(Parts parts)
       found_(std::move(parts.found)),
       message_(std::move(parts.message)) {}
 
-std::string printable(std::string_view text) {
+namespace {
+
+std::string escaped(std::string_view text, std::size_t max_length) {
   std::string out;
   std::size_t shown = 0;
   for (const char c : text) {
-    if (shown == kMaxQuotedLength) {
+    if (shown == max_length) {
       out += "...";
       break;
     }
@@ -74,5 +76,10 @@ std::string printable(std::string_view text) {
   }
   return out;
 }
+
+}  // namespace
+
+std::string printable(std::string_view text) { return escaped(text, kMaxQuotedLength); }
+std::string single_line(std::string_view text) { return escaped(text, std::string_view::npos); }
 
 }  // namespace bcisim::scenario

@@ -64,5 +64,8 @@ class ScenarioError : public std::runtime_error {
 // tests/fuzz), whatever the input held.
 inline constexpr std::size_t kMaxQuotedLength = 200;
 std::string printable(std::string_view text);
+// The same escapes without the cut: every error's whole message passes through it, so that a
+// value quoted from the input by any message (an extends path, a file name) keeps it one line.
+std::string single_line(std::string_view text);
 
 }  // namespace bcisim::scenario

@@ -50,7 +50,7 @@ cleanup() {
   [[ -n "$submit_pid" ]] && kill "$submit_pid" 2>/dev/null  # a submit --wait still polling
   if [[ -f "$cluster/slurm.conf" ]]; then
     if ((rc != 0)); then
-      for f in "$cluster"/log/slurmctld.log "$cluster"/log/slurmd.log "$tmp"/slurm/logs/*.out "$tmp"/slurm/collect.log; do
+      for f in "$cluster"/log/slurmctld.log "$cluster"/log/slurmd.log "$tmp"/slurm/logs/*.out "$tmp"/slurm/logs/collect.log; do
         [[ -f "$f" ]] && { echo "--- last lines of $f" >&2; tail -n 15 "$f" >&2; }
       done
     fi
@@ -156,28 +156,28 @@ else
   run_parallel() {  # extra parallel options...
     parallel --colsep '\t' -j 2 "$@" "$bcisim" sweep --out "$d" --point '{1}' :::: "$d/points.txt"
   }
-  run_parallel --joblog "$d/parallel.joblog" >"$tmp/parallel.log" 2>&1 ||
+  run_parallel --joblog "$d/logs/parallel.joblog" >"$tmp/parallel.log" 2>&1 ||
     { cat "$tmp/parallel.log" >&2; fail "GNU parallel exited $?"; }
   timing "parallel -j 2 over points.txt"
-  (($(awk 'NR > 1 && $7 == 0' "$d/parallel.joblog" | wc -l) == 4)) || fail "the joblog does not list 4 jobs with exit 0"
+  (($(awk 'NR > 1 && $7 == 0' "$d/logs/parallel.joblog" | wc -l) == 4)) || fail "the joblog does not list 4 jobs with exit 0"
   "$bcisim" sweep --collect "$d" >/dev/null || fail "bcisim sweep --collect exited $?"
   timing "bcisim sweep --collect"
   compare "$d"
 
   # --resume: parallel skips every job of the joblog; nothing runs, nothing is rewritten.
   before=$(snapshot "$d")
-  cp "$d/parallel.joblog" "$tmp/joblog.before"
-  run_parallel --joblog "$d/parallel.joblog" --resume >"$tmp/parallel.log" 2>&1 ||
+  cp "$d/logs/parallel.joblog" "$tmp/joblog.before"
+  run_parallel --joblog "$d/logs/parallel.joblog" --resume >"$tmp/parallel.log" 2>&1 ||
     { cat "$tmp/parallel.log" >&2; fail "parallel --resume exited $?"; }
   timing "parallel --resume (nothing to run)"
-  cmp "$tmp/joblog.before" "$d/parallel.joblog" || fail "parallel --resume ran jobs again (joblog changed)"
+  cmp "$tmp/joblog.before" "$d/logs/parallel.joblog" || fail "parallel --resume ran jobs again (joblog changed)"
   [[ "$(snapshot "$d")" == "$before" ]] || fail "parallel --resume rewrote point directories"
 
   # A point lost after the joblog recorded it: parallel --resume would not rerun it (its job
   # succeeded), so run all points again: bcisim skips the complete ones.
   victim=$(cd "$d/points" && ls | sed -n 3p)
   rm -rf "${d:?}/points/$victim"
-  run_parallel --joblog "$d/parallel.rerun.joblog" >"$tmp/parallel.log" 2>&1 ||
+  run_parallel --joblog "$d/logs/parallel.rerun.joblog" >"$tmp/parallel.log" 2>&1 ||
     { cat "$tmp/parallel.log" >&2; fail "the rerun exited $?"; }
   timing "parallel rerun with one point deleted"
   after=$(snapshot "$d")
@@ -187,5 +187,8 @@ else
   "$bcisim" sweep --collect "$d" >/dev/null || fail "bcisim sweep --collect after the rerun exited $?"
   compare "$d"
 fi
+# What the engines left in DIR (logs, joblogs) is all under logs/: the folder is still a sweep's,
+# which a later local sweep or --plan of the same grid accepts (they refuse a folder holding anything else).
+"$bcisim" sweep "$scenario" "${grid[@]}" --out "$d" --plan >/dev/null || fail "a --plan of the finished $mode sweep's folder exited $?"
 printf 'timing: %-52s %6s s\n' "total ($mode)" "$(seconds $(($(usec) - t_start)))"
 echo "PASS: $mode"

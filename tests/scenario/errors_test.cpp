@@ -230,6 +230,10 @@ TEST_F(ErrorsTest, AMultiLineStringWhereTheScenarioShouldBeIsReportedOnOneLine) 
   const std::string key = load_error(std::string(kMinimal) + "\"plant\\nx\": 1\n");
   EXPECT_EQ(key.find('\n'), std::string::npos) << key;
   EXPECT_NE(key.find("unknown key 'plant\\nx'"), std::string::npos) << key;
+  // A second finding: an extends path with a line break in it, quoted by its own message.
+  const std::string extends = load_error("extends: first\n\n  second.yaml\n");
+  EXPECT_EQ(extends.find('\n'), std::string::npos) << extends;
+  EXPECT_NE(extends.find("\"first\\nsecond.yaml\""), std::string::npos) << extends;
   const std::string long_value = load_error(std::string(kMinimal) + "seed: " + std::string(500, '7') + "x\n");
   EXPECT_NE(long_value.find(std::string(200, '7') + "..."), std::string::npos) << long_value;
   EXPECT_EQ(long_value.find(std::string(201, '7')), std::string::npos) << long_value;

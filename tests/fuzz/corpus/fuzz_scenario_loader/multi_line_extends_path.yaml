@@ -1,0 +1,4 @@
+l]a=e: ycle.„
+extends: ha20?1_synqh.yaml
+
+  Huataml
