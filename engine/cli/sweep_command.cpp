@@ -284,16 +284,21 @@ int write_summary(const run::SweepPlan& plan, const fs::path& out, const std::ve
 namespace {
 
 constexpr std::string_view kSweepEntries[] = {"points", "logs", "sweep.csv", "sweep.json", "points.txt"};
-// A range that selects no point: the grid expanded (the point count) with no scenario loaded.
-constexpr run::PointRange kNoPoint{1, 0};
 
-// The plan and the metric prefixes of FILE with the user's options (a local sweep, --plan, and
-// --point with FILE). Throws scenario::ScenarioError.
+// The folders every mode that runs or plans points writes into.
+void create_sweep_folders(const fs::path& out) {
+  fs::create_directories(out / "points");
+  fs::create_directories(out / "logs");
+}
+
+// The plan (its grid expanded, no point's scenario loaded yet: run::load_points) and the metric
+// prefixes of FILE with the user's options (a local sweep, --plan, and --point with FILE).
+// Throws scenario::ScenarioError.
 struct PreparedSweep {
   run::SweepPlan plan;
   std::vector<std::string> metrics;
 };
-PreparedSweep prepare_sweep(const SweepArgs& args, std::optional<run::PointRange> only) {
+PreparedSweep prepare_sweep(const SweepArgs& args) {
   // No --grid / --metrics: what the scenario file ships (sweep.grid, sweep.metrics), e.g.
   // Table X's lambda sweep.
   const scenario::Scenario shipped = scenario::load_scenario(args.scenario_file, args.set_overrides);
@@ -305,15 +310,14 @@ PreparedSweep prepare_sweep(const SweepArgs& args, std::optional<run::PointRange
     throw scenario::ScenarioError::with_message(scenario::Origin{args.scenario_file.string(), 0, 0}, "sweep.grid",
                                                 "no --grid given and the scenario has no sweep.grid");
   }
-  prepared.plan = only ? run::plan_sweep_points(args.scenario_file, args.set_overrides, grid, *only)
-                       : run::plan_sweep(args.scenario_file, args.set_overrides, grid);
+  prepared.plan = run::expand_grid(args.scenario_file, args.set_overrides, grid);
   return prepared;
 }
 
-// The plan recorded in DIR/sweep.json (by --plan or a finished sweep), its points `only` loaded
-// (all when nullopt). plan.scenario_file is the file to load (under the planning folder when the
-// recorded path is relative); `recorded` gets the path as recorded, for sweep.json.
-PreparedSweep recorded_sweep(const fs::path& dir, std::optional<run::PointRange> only, fs::path* recorded = nullptr) {
+// The plan recorded in DIR/sweep.json (by --plan or a finished sweep), no point loaded yet.
+// plan.scenario_file is the file to load (under the planning folder when the recorded path is
+// relative); `recorded` gets the path as recorded, for sweep.json.
+PreparedSweep recorded_sweep(const fs::path& dir, fs::path* recorded = nullptr) {
   const fs::path file = dir / "sweep.json";
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) {
@@ -322,9 +326,7 @@ PreparedSweep recorded_sweep(const fs::path& dir, std::optional<run::PointRange>
   }
   const run::SweepRequest request = run::read_sweep_request(file);
   PreparedSweep prepared;
-  const fs::path scenario_file = run::scenario_to_load(request);
-  prepared.plan = only ? run::plan_sweep_points(scenario_file, request.user_overrides, request.grid_options, *only)
-                       : run::plan_sweep(scenario_file, request.user_overrides, request.grid_options);
+  prepared.plan = run::expand_grid(run::scenario_to_load(request), request.user_overrides, request.grid_options);
   prepared.metrics = request.metrics;
   if (recorded != nullptr) *recorded = request.scenario_file;
   return prepared;
@@ -382,8 +384,7 @@ std::string shell_quoted_path(const fs::path& path) { return run::shell_quoted(p
 // --plan: DIR/sweep.json and DIR/points.txt.
 int plan_command(const SweepArgs& args, const PreparedSweep& prepared) {
   const fs::path& out = args.out_dir;
-  fs::create_directories(out / "points");
-  fs::create_directories(out / "logs");
+  create_sweep_folders(out);
   remove_if_present(out / "sweep.csv");
   const fs::path executable = current_executable();
   run::write_file_atomically(out / "points.txt",
@@ -403,8 +404,7 @@ int plan_command(const SweepArgs& args, const PreparedSweep& prepared) {
 int points_command(const SweepArgs& args, const PreparedSweep& prepared, run::PointRange range) {
   const fs::path& out = args.out_dir;
   const run::SweepPlan& plan = prepared.plan;
-  fs::create_directories(out / "points");
-  fs::create_directories(out / "logs");
+  create_sweep_folders(out);
   std::vector<std::size_t> todo;
   for (std::size_t i = range.first; i <= range.last; ++i) {
     const run::SweepPoint& p = plan.points[i];
@@ -442,8 +442,9 @@ int points_command(const SweepArgs& args, const PreparedSweep& prepared, run::Po
 // --collect DIR: the summary of a sweep whose points other processes ran.
 int collect_command(const fs::path& dir) {
   fs::path recorded_scenario;
-  PreparedSweep prepared = recorded_sweep(dir, std::nullopt, &recorded_scenario);
+  PreparedSweep prepared = recorded_sweep(dir, &recorded_scenario);
   run::SweepPlan& plan = prepared.plan;
+  run::load_points(plan);
   std::vector<run::PointOutcome> outcomes(plan.points.size(), run::PointOutcome{true, {}});
   std::vector<std::string> missing;
   for (const run::SweepPoint& p : plan.points) {
@@ -481,8 +482,7 @@ int local_sweep(const SweepArgs& args, const PreparedSweep& prepared) {
   const run::SweepPlan& plan = prepared.plan;
   const fs::path& out = args.out_dir;
   const std::size_t total = plan.points.size();
-  fs::create_directories(out / "points");
-  fs::create_directories(out / "logs");
+  create_sweep_folders(out);
   remove_if_present(out / "sweep.csv");
   remove_if_present(out / "sweep.json");
 
@@ -526,21 +526,12 @@ int sweep_command(const SweepArgs& args) {
   try {
     if (args.collect_dir) return collect_command(*args.collect_dir);
 
-    PreparedSweep prepared;
+    // A worker of an array job (--point without FILE) reads the recorded plan; either way only
+    // the points it runs are loaded (the grid alone gives the point count).
+    PreparedSweep prepared = has_file ? prepare_sweep(args) : recorded_sweep(args.out_dir);
     std::optional<run::PointRange> range;
-    if (args.points && !has_file) {
-      // A worker of an array job: the point's scenario only, from the recorded plan (it knows
-      // the point count without loading any scenario).
-      const PreparedSweep grid_only = recorded_sweep(args.out_dir, kNoPoint);
-      range = parse_point_range(*args.points, grid_only.plan.points.size());
-      prepared = recorded_sweep(args.out_dir, range);
-    } else if (args.points) {
-      const PreparedSweep grid_only = prepare_sweep(args, kNoPoint);
-      range = parse_point_range(*args.points, grid_only.plan.points.size());
-      prepared = prepare_sweep(args, range);
-    } else {
-      prepared = prepare_sweep(args, std::nullopt);
-    }
+    if (args.points) range = parse_point_range(*args.points, prepared.plan.points.size());
+    run::load_points(prepared.plan, range);
     if (!args.points) {
       if (!accept_output_target(args.out_dir, run::inspect_output_target(args.out_dir, kSweepEntries, "sweep"), args.force,
                                 "resuming the earlier sweep there")) {

@@ -195,11 +195,8 @@ std::vector<GridAxis> parse_grid(const std::vector<std::string>& options) {
 
 std::string grid_override(const GridAxis& axis, std::size_t value_index) { return axis.key + "=" + axis.values[value_index]; }
 
-namespace {
-
-// plan_sweep and plan_sweep_points: the whole grid, loading the scenarios of the points in `load`.
-SweepPlan expand_sweep(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
-                       const std::vector<std::string>& grid_options, PointRange load) {
+SweepPlan expand_grid(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
+                      const std::vector<std::string>& grid_options) {
   SweepPlan plan;
   plan.scenario_file = scenario_file;
   plan.user_overrides = user_overrides;
@@ -228,29 +225,30 @@ SweepPlan expand_sweep(const fs::path& scenario_file, const std::vector<std::str
     }
     p.set_overrides = user_overrides;
     for (std::size_t a = 0; a < plan.axes.size(); ++a) p.set_overrides.push_back(grid_override(plan.axes[a], p.value_index[a]));
-    if (i >= load.first && i <= load.last) {
-      try {
-        p.resolved_yaml = scenario::resolved_yaml(scenario::load_scenario(scenario_file, p.set_overrides));
-      } catch (const ScenarioError& e) {
-        throw locate_in_grid(e, plan, p);
-      }
-    }
     p.dir_name = dir_name(plan, p, count);
     plan.points.push_back(std::move(p));
   }
   return plan;
 }
 
-}  // namespace
 
 SweepPlan plan_sweep(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
                      const std::vector<std::string>& grid_options) {
-  return expand_sweep(scenario_file, user_overrides, grid_options, PointRange{0, kMaxPoints});
+  SweepPlan plan = expand_grid(scenario_file, user_overrides, grid_options);
+  load_points(plan);
+  return plan;
 }
 
-SweepPlan plan_sweep_points(const fs::path& scenario_file, const std::vector<std::string>& user_overrides,
-                            const std::vector<std::string>& grid_options, PointRange selected) {
-  return expand_sweep(scenario_file, user_overrides, grid_options, selected);
+void load_points(SweepPlan& plan, std::optional<PointRange> selected) {
+  const PointRange range = selected.value_or(PointRange{0, plan.points.size() - 1});
+  for (std::size_t i = range.first; i <= range.last && i < plan.points.size(); ++i) {
+    SweepPoint& p = plan.points[i];
+    try {
+      p.resolved_yaml = scenario::resolved_yaml(scenario::load_scenario(plan.scenario_file, p.set_overrides));
+    } catch (const ScenarioError& e) {
+      throw locate_in_grid(e, plan, p);
+    }
+  }
 }
 
 fs::path point_dir(const fs::path& sweep_dir, const SweepPoint& point) { return sweep_dir / "points" / point.dir_name; }

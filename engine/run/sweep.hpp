@@ -19,6 +19,7 @@
 // point to its directory and its values, and each point's scenario.resolved.yaml holds them too.
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,16 +65,18 @@ struct SweepPlan {
 SweepPlan plan_sweep(const std::filesystem::path& scenario_file, const std::vector<std::string>& user_overrides,
                      const std::vector<std::string>& grid_options);
 
-// The points [first, last] of a plan (0-based, inclusive), for a worker that runs only those:
-// the grid is expanded whole (every point's index, values and directory), but only the selected
-// points' scenarios are loaded (the others' resolved_yaml stays empty), so that one task of a
-// 10 000-point array job does not load 10 000 scenarios. Throws as plan_sweep.
+// The same in two steps, for a worker that runs only some points (issue 18): expand_grid gives
+// every point's index, values and directory without loading any scenario (resolved_yaml empty),
+// so that one task of a 10 000-point array job does not load 10 000 scenarios; load_points then
+// loads (validates) the points [first, last] (0-based, inclusive; all when nullopt). Both throw as
+// plan_sweep.
 struct PointRange {
   std::size_t first = 0;
   std::size_t last = 0;
 };
-SweepPlan plan_sweep_points(const std::filesystem::path& scenario_file, const std::vector<std::string>& user_overrides,
-                            const std::vector<std::string>& grid_options, PointRange selected);
+SweepPlan expand_grid(const std::filesystem::path& scenario_file, const std::vector<std::string>& user_overrides,
+                      const std::vector<std::string>& grid_options);
+void load_points(SweepPlan& plan, std::optional<PointRange> selected = std::nullopt);
 
 // What a sweep was asked (issue 18: the sweep run one point at a time by Slurm or GNU parallel):
 // everything --plan, --point and --collect need to rebuild the same plan. It is read back from

@@ -27,11 +27,13 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// `args` are shell words after the executable; `scratch` holds the stderr file while it runs.
-inline CliResult run_bcisim(const std::string& args, const std::filesystem::path& scratch) {
+// `args` are shell words after the executable; `scratch` holds the stderr file while it runs;
+// `cwd`, when given, is the folder the command runs in.
+inline CliResult run_bcisim(const std::string& args, const std::filesystem::path& scratch, const std::filesystem::path& cwd = {}) {
   std::filesystem::create_directories(scratch);
-  const std::filesystem::path err_file = scratch / ("stderr." + std::to_string(::getpid()));
-  const std::string cmd = std::string(BCISIM_CLI) + " " + args + " 2>" + err_file.string();
+  const std::filesystem::path err_file = std::filesystem::absolute(scratch) / ("stderr." + std::to_string(::getpid()));
+  const std::string cd = cwd.empty() ? std::string() : "cd '" + cwd.string() + "' && ";
+  const std::string cmd = cd + std::string(BCISIM_CLI) + " " + args + " 2>" + err_file.string();
   CliResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;

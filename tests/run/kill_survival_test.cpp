@@ -196,7 +196,9 @@ void kill_at_many_points(const std::string& name, const std::vector<std::string>
       fs::copy(dir / "reference", out, fs::copy_options::recursive);
     }
     const int code = start_and_kill(spread, args, dir, true);
-    if (code != 128 + SIGKILL) EXPECT_EQ(code, 0) << "the run ended on its own, so it must have succeeded: " << slurp(dir / "stderr");
+    if (code != 128 + SIGKILL) {
+      EXPECT_EQ(code, 0) << "the run ended on its own, so it must have succeeded: " << slurp(dir / "stderr");
+    }
 
     // Absent, or complete and right; nothing else beside it but out.partial.
     if (fs::exists(out)) {
@@ -271,7 +273,9 @@ TEST(KillSurvival, AKilledSweepResumesToTheSameSweepCsvAndLeavesNoChildRunning) 
     // after which its children must not go on writing into the sweep (they are told by the
     // kernel that their parent died, and stop as they do on SIGTERM).
     const int code = start_and_kill(spread, args, dir, k % 2 == 0);
-    if (code != 128 + SIGKILL) EXPECT_EQ(code, 0) << "the sweep ended on its own, so it must have succeeded: " << slurp(dir / "stderr");
+    if (code != 128 + SIGKILL) {
+      EXPECT_EQ(code, 0) << "the sweep ended on its own, so it must have succeeded: " << slurp(dir / "stderr");
+    }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     while (processes_with(out.string() + "/points") > 0 && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));

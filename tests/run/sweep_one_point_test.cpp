@@ -38,20 +38,7 @@ fs::path scratch(const std::string& name) {
 }
 
 // bcisim with shell words `args`, its working folder `cwd`.
-CliResult bcisim_in(const fs::path& cwd, const std::string& args) {
-  const fs::path err_file = kScratchRoot / ("stderr." + std::to_string(::getpid()));
-  const std::string cmd = "cd '" + cwd.string() + "' && " + std::string(BCISIM_CLI) + " " + args + " 2>'" + err_file.string() + "'";
-  CliResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buf[4096];
-  while (fgets(buf, sizeof buf, pipe) != nullptr) r.out += buf;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err_file);
-  fs::remove(err_file);
-  return r;
-}
+CliResult bcisim_in(const fs::path& cwd, const std::string& args) { return run_bcisim(args, kScratchRoot, cwd); }
 
 // Every regular file under `dir` (relative path -> bytes), leaving out the logs.
 std::map<std::string, std::string> outputs_of(const fs::path& dir) {
