@@ -19,7 +19,8 @@ bcisim_library(bcisim_run
   scripted_session.cpp
   session_recording.cpp
   sweep.cpp
-  parallel.cpp)
+  parallel.cpp
+  subject_failures.cpp)
 target_link_libraries(bcisim_run PUBLIC bcisim_scenario bcisim_plant bcisim_eeg bcisim_subject bcisim_kernel nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
 
 # The version and git revision (engine/run/build_info.hpp), regenerated at every build.
