@@ -3,10 +3,16 @@
 // (scenarios/rakshit2020_decoders.yaml), not asserted here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "engine/run/rakshit2020/decoders_experiment.hpp"
 #include "engine/run/rakshit2020/experiments.hpp"
 #include "engine/run/csv.hpp"
 #include "engine/run/run_scenario.hpp"
 #include "engine/scenario/scenario.hpp"
+#include "tests/run/metrics_checks.hpp"
 
 using namespace bcisim;
 
@@ -121,4 +127,98 @@ TEST(DecodersExperiment, TheErrpIsEvaluatedWithItsReferencesAndNoPaperFigure) {
                                        "person.crossing_erps=[p300, errp]"}));
   ASSERT_EQ(few.metrics["errp"]["reference"].size(), 1u);
   EXPECT_EQ(few.metrics["errp"]["reference"][0]["method"].get<std::string>(), names[0]);
+}
+
+namespace {
+
+// Subject 0's calibration recording has P4 wired to C4 (a duplicated channel), so the MI CSP's
+// C_a + C_b is singular on it; the other subjects' recordings are untouched.
+void duplicate_p4_in_subject_0(std::uint64_t subject, run::CalibrationRecording& rec) {
+  if (subject != 0) return;
+  const auto row = [&](const std::string& name) {
+    return static_cast<Eigen::Index>(std::find(rec.channels.begin(), rec.channels.end(), name) - rec.channels.begin());
+  };
+  rec.data.row(row("P4")) = rec.data.row(row("C4"));
+}
+
+}  // namespace
+
+TEST(DecodersExperiment, ASubjectWhoseDecoderCannotBeTrainedFailsForThatFamilyAndTheOthersAreEvaluatedAsWithoutIt) {
+  // Issue 17: the subject fails for the MI family with its reason and the evaluation goes on;
+  // the MI figures are the other subjects' (as in a run without the fault), Friedman ranks them
+  // alone; the P300 family is evaluated on every subject (subject 0's figures differ, the common
+  // average reference seeing the duplicated channel; the others' are the sound run's).
+  const auto sc = small({"subjects.count=3", "evaluation.decoders=[mi, p300]", "evaluation.compare_classifiers=true"});
+  const auto sound = run::run_decoders_evaluation(sc, {});
+  const auto out = run::run_decoders_evaluation(sc, {}, duplicate_p4_in_subject_0);
+  const auto& m = out.metrics;
+  ASSERT_TRUE(m.contains("subjects_failed")) << m.dump(1);
+  ASSERT_EQ(m["subjects_failed"].size(), 1u);
+  EXPECT_EQ(m["subjects_failed"][0]["subject"].get<int>(), 0);
+  const std::string reason = m["subjects_failed"][0]["reason"].get<std::string>();
+  std::printf("subject 0: %s\n", reason.c_str());
+  EXPECT_EQ(reason.rfind("mi decoder: ", 0), 0u) << reason;
+  EXPECT_NE(reason.find("singular"), std::string::npos) << reason;
+  const auto& mi = m["mi"];
+  ASSERT_EQ(mi["subjects_failed"], m["subjects_failed"]);
+  ASSERT_EQ(mi["per_subject"].size(), 3u);
+  EXPECT_EQ(mi["per_subject"][0], (nlohmann::ordered_json{{"subject", 0}, {"failed", reason}}));
+  // The survivors' figures are those of the sound run, and the means are over them.
+  for (int k : {1, 2}) EXPECT_EQ(mi["per_subject"][k], sound.metrics["mi"]["per_subject"][k]) << k;
+  const double survivors = (mi["per_subject"][1]["ca"].get<double>() + mi["per_subject"][2]["ca"].get<double>()) / 2.0;
+  EXPECT_DOUBLE_EQ(mi["ca"].get<double>(), survivors);
+  EXPECT_NE(mi["ca"].get<double>(), sound.metrics["mi"]["ca"].get<double>());
+  // Friedman's test over the 2 evaluated subjects: rank sums total N k (k + 1) / 2.
+  const auto& table = mi["classifier_comparison"];
+  const double k = static_cast<double>(table["classifiers"].size());
+  double rank_total = 0;
+  for (const auto& r : table["rank_sums"]) rank_total += r.get<double>();
+  EXPECT_DOUBLE_EQ(rank_total, 2 * k * (k + 1) / 2);
+  ASSERT_EQ(m["p300"]["per_subject"].size(), 3u);
+  EXPECT_FALSE(m["p300"]["per_subject"][0].contains("failed"));
+  for (int k : {1, 2}) EXPECT_EQ(m["p300"]["per_subject"][k], sound.metrics["p300"]["per_subject"][k]) << k;
+  EXPECT_FALSE(m["p300"].contains("subjects_failed"));
+  EXPECT_TRUE(m["p300"].contains("classifier_comparison"));
+  // No MI row of subject 0 in trials.csv; every other row as in the sound run.
+  EXPECT_EQ(out.trials_csv.find("\n0,mi,"), std::string::npos) << out.trials_csv;
+  EXPECT_NE(out.trials_csv.find("\n0,p300,"), std::string::npos);
+  EXPECT_NE(out.trials_csv.find("\n1,mi,"), std::string::npos);
+  const auto failures = out.events.select("failure", "evaluation");
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(std::get<std::string>(*failures[0]->field("of")), "mi");
+  EXPECT_EQ(std::get<std::string>(*failures[0]->field("reason")), reason);
+  EXPECT_NE(out.summary.find("  failed: subject 0: " + reason + "\n"), std::string::npos) << out.summary;
+  EXPECT_NE(out.summary.find("Table XV"), std::string::npos) << out.summary;  // the MI classifiers, over s1 and s2
+  EXPECT_EQ(run_test::non_finite_numbers(m), 0) << m.dump(1);
+  // A sound run has no failure keys (the regression baselines compare every leaf).
+  EXPECT_FALSE(sound.metrics.contains("subjects_failed"));
+  EXPECT_FALSE(sound.metrics["mi"].contains("subjects_failed"));
+  EXPECT_TRUE(sound.events.select("failure", "evaluation").empty());
+}
+
+TEST(DecodersExperiment, AMontageOnWhichNoSubjectsMiDecoderTrainsGivesNullFiguresAndNoTable) {
+  // A scenario reaches a singular covariance by itself: recorded on the MI decoder's six
+  // electrodes only, the common average reference leaves them summing to zero (rank 5 of 6).
+  // Every subject fails; the figures are null (never 0, never NaN), there is no Friedman test or
+  // classifier table, and the run ends normally.
+  const auto out = run::execute(run::rakshit2020_experiments(),
+                                small({"evaluation.decoders=[mi]", "evaluation.compare_classifiers=true", "evaluation.compare_csp=true",
+                                       "evaluation.compare_reference=true", "eeg.channels=[C3, C4, Cz, P3, P4, Pz]"}));
+  const auto& m = out.metrics;
+  ASSERT_TRUE(m.contains("subjects_failed")) << m.dump(1);
+  ASSERT_EQ(m["subjects_failed"].size(), 2u);
+  for (int s : {0, 1}) {
+    EXPECT_EQ(m["subjects_failed"][s]["subject"].get<int>(), s);
+    EXPECT_EQ(m["subjects_failed"][s]["reason"].get<std::string>().rfind("mi decoder: ", 0), 0u) << m["subjects_failed"][s];
+    EXPECT_TRUE(m["mi"]["per_subject"][s].contains("failed"));
+  }
+  for (const char* key : {"ca", "ca_sd_over_subjects", "ca_fold_sd", "tpr", "fpr", "kappa"}) EXPECT_TRUE(m["mi"][key].is_null()) << key;
+  for (const auto& v : m["mi"]["csp_variants"]) EXPECT_TRUE(v["ca"].is_null()) << v;
+  for (const auto& r : m["mi"]["reference"]) EXPECT_TRUE(r["ca"].is_null()) << r;
+  EXPECT_FALSE(m["mi"].contains("classifier_comparison"));
+  EXPECT_EQ(std::count(out.trials_csv.begin(), out.trials_csv.end(), '\n'), 1);  // the header only
+  EXPECT_NE(out.summary.find("mi: no figure, every subject failed"), std::string::npos) << out.summary;
+  EXPECT_EQ(out.summary.find("Table XV"), std::string::npos) << out.summary;
+  EXPECT_EQ(out.events.select("failure", "evaluation").size(), 2u);
+  EXPECT_EQ(run_test::non_finite_numbers(m), 0) << m.dump(1);
 }
