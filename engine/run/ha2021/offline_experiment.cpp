@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +13,7 @@
 #include "engine/run/ha2021/detector_options.hpp"
 #include "engine/run/parallel.hpp"
 #include "engine/run/ha2021/offline_session.hpp"
+#include "engine/run/subject_failures.hpp"
 #include "engine/run/text_format.hpp"
 #include "models/decoders/preprocessor.hpp"
 #include "models/ml/information_transfer_rate.hpp"
@@ -110,12 +113,6 @@ int false_positives(const OfflineRecording& rec, const Eigen::MatrixXd& pre, Cue
 double percent(int hits, std::size_t n) { return n == 0 ? 0.0 : 100.0 * hits / static_cast<double>(n); }
 int count_true(const std::vector<bool>& v) { return static_cast<int>(std::count(v.begin(), v.end(), true)); }
 
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
-}
-
 struct SsvepCondition {
   std::string name;
   std::vector<std::string> channels;
@@ -146,9 +143,25 @@ struct SubjectFigures {
   std::string csv_rows;
 };
 
-SubjectFigures evaluate_subject(const scenario::Scenario& sc, std::uint64_t index) {
+// A recording with a NaN or an infinity is refused (issue 17): the zero-phase filters would
+// spread it over the whole channel, and the detectors' thresholds compare false with it, so the
+// subject would get figures (no detection anywhere) from a recording that holds no signal.
+void refuse_non_finite(const OfflineRecording& rec) {
+  for (Eigen::Index c = 0; c < rec.data.rows(); ++c) {
+    for (Eigen::Index t = 0; t < rec.data.cols(); ++t) {
+      if (!std::isfinite(rec.data(c, t))) {
+        const std::string channel = static_cast<std::size_t>(c) < rec.channels.size() ? rec.channels[static_cast<std::size_t>(c)] : std::to_string(c);
+        throw std::invalid_argument("non-finite EEG in the recording (channel " + channel + ", sample " + std::to_string(t) + ")");
+      }
+    }
+  }
+}
+
+SubjectFigures evaluate_subject(const scenario::Scenario& sc, std::uint64_t index, const OfflineRecordingFault& fault) {
   SubjectFigures f;
-  const OfflineRecording rec = record_offline_session(sc, index);
+  OfflineRecording rec = record_offline_session(sc, index);
+  if (fault) fault(index, rec);
+  refuse_non_finite(rec);
   const int trials = static_cast<int>(sc.ha2021.protocol.trials);
   f.minutes = rec.session.end.seconds() / 60.0;
   f.spontaneous_blinks = rec.session.spontaneous_blinks;
@@ -228,67 +241,101 @@ SubjectFigures evaluate_subject(const scenario::Scenario& sc, std::uint64_t inde
   return f;
 }
 
-ordered_json per_subject(const std::vector<double>& v) {
-  ordered_json a = ordered_json::array();
-  for (double x : v) a.push_back(x);
-  return a;
+// The values of the subjects that were evaluated (the means' input).
+std::vector<double> present(const std::vector<std::optional<double>>& v) {
+  std::vector<double> out;
+  for (const std::optional<double>& x : v)
+    if (x) out.push_back(*x);
+  return out;
 }
+
+// A figure of the summary: the number as `format`, or "none" when no subject was evaluated.
+std::string text_of(const ordered_json& v, const char* format) { return v.is_number() ? format_double(format, v.get<double>()) : "none"; }
 
 }  // namespace
 
-ExperimentOutput run_offline_evaluation(const scenario::Scenario& sc, const Progress& progress) {
+ExperimentOutput run_offline_evaluation(const scenario::Scenario& sc, const Progress& progress) { return run_offline_evaluation(sc, progress, {}); }
+
+ExperimentOutput run_offline_evaluation(const scenario::Scenario& sc, const Progress& progress, const OfflineRecordingFault& fault) {
   ExperimentOutput out;
   const int n_targets = static_cast<int>(sc.ha2021.protocol.led_frequencies.size());
   // Each subject on its own (its session and streams are keyed by the subject), on
-  // worker_threads() threads, into its own slot (engine/run/parallel.hpp).
-  std::vector<SubjectFigures> subjects(static_cast<std::size_t>(sc.subjects.count));
+  // worker_threads() threads, into its own slot (engine/run/parallel.hpp). A subject whose
+  // evaluation throws leaves its slot empty and its failure in its own slot (issue 17): nothing
+  // of what it computed before the throw reaches the figures below.
+  struct SubjectSlot {
+    std::optional<SubjectFigures> figures;
+    std::optional<SubjectFailure> failure;
+  };
+  std::vector<SubjectSlot> subjects(static_cast<std::size_t>(sc.subjects.count));
   parallel_for(
       subjects.size(),
-      [&](std::size_t i) { subjects[i] = evaluate_subject(sc, static_cast<std::uint64_t>(sc.subjects.first + static_cast<std::int64_t>(i))); },
+      [&](std::size_t i) {
+        const auto index = static_cast<std::uint64_t>(sc.subjects.first + static_cast<std::int64_t>(i));
+        try {
+          subjects[i].figures = evaluate_subject(sc, index, fault);
+        } catch (...) {
+          subjects[i].figures.reset();
+          subjects[i].failure = SubjectFailure{index, current_failure_reason()};
+        }
+      },
       progress, "subjects evaluated");
+  std::vector<SubjectFailure> failures;
+  for (const SubjectSlot& s : subjects)
+    if (s.failure) failures.push_back(*s.failure);
+  // One figure per subject, empty where the subject failed.
+  const auto per = [&](auto&& value) {
+    std::vector<std::optional<double>> v;
+    for (const SubjectSlot& s : subjects) v.push_back(s.figures ? std::optional<double>(value(*s.figures)) : std::nullopt);
+    return v;
+  };
 
-  std::vector<double> eb_acc, emg_acc, eb_fpr, emg_fpr;
-  for (const SubjectFigures& f : subjects) {
-    eb_acc.push_back(f.eb_accuracy_pct);
-    emg_acc.push_back(f.emg_accuracy_pct);
-    eb_fpr.push_back(f.eb_false / f.minutes);
-    emg_fpr.push_back(f.emg_false / f.minutes);
-  }
+  const auto eb_acc = per([](const SubjectFigures& f) { return f.eb_accuracy_pct; });
+  const auto emg_acc = per([](const SubjectFigures& f) { return f.emg_accuracy_pct; });
+  const auto eb_fpr = per([](const SubjectFigures& f) { return f.eb_false / f.minutes; });
+  const auto emg_fpr = per([](const SubjectFigures& f) { return f.emg_false / f.minutes; });
   ordered_json& m = out.metrics;
   m["scenario"] = sc.name;
   m["experiment"] = "ha2021/offline";
   m["seed"] = sc.seed;
   m["subjects"] = sc.subjects.count;
+  if (!failures.empty()) m["subjects_failed"] = failures_json(failures);
   m["sampling_rate_hz"] = sc.eeg.sampling_rate;
-  m["session_min"] = subjects.empty() ? 0.0 : subjects.front().minutes;
-  int from_cwt = 0, spontaneous = 0;
-  for (const SubjectFigures& f : subjects) {
-    from_cwt += f.eb_from_cwt;
-    spontaneous += f.spontaneous_blinks;
+  // The session's length, from the first subject evaluated (null when none was).
+  m["session_min"] = sc.subjects.count == 0 ? ordered_json(0.0) : ordered_json(nullptr);
+  for (const SubjectSlot& s : subjects) {
+    if (!s.figures) continue;
+    m["session_min"] = s.figures->minutes;
+    break;
   }
-  m["eb"] = {{"accuracy_pct", mean(eb_acc)},     {"per_subject_accuracy_pct", per_subject(eb_acc)},
-             {"fpr_per_min", mean(eb_fpr)},      {"per_subject_fpr_per_min", per_subject(eb_fpr)},
-             {"found_by_cwt_fallback", from_cwt}, {"spontaneous_blinks", spontaneous},
+  int from_cwt = 0, spontaneous = 0;
+  for (const SubjectSlot& s : subjects) {
+    if (!s.figures) continue;
+    from_cwt += s.figures->eb_from_cwt;
+    spontaneous += s.figures->spontaneous_blinks;
+  }
+  m["eb"] = {{"accuracy_pct", mean_or_null(present(eb_acc))},  {"per_subject_accuracy_pct", per_subject_or_null(eb_acc)},
+             {"fpr_per_min", mean_or_null(present(eb_fpr))},   {"per_subject_fpr_per_min", per_subject_or_null(eb_fpr)},
+             {"found_by_cwt_fallback", from_cwt},               {"spontaneous_blinks", spontaneous},
              {"paper", {{"accuracy_pct", kPaperEbAccuracyPct}, {"fpr_per_min", kPaperEbFprPerMin}}}};
-  m["emg"] = {{"accuracy_pct", mean(emg_acc)}, {"per_subject_accuracy_pct", per_subject(emg_acc)},
-              {"fpr_per_min", mean(emg_fpr)},  {"per_subject_fpr_per_min", per_subject(emg_fpr)},
+  m["emg"] = {{"accuracy_pct", mean_or_null(present(emg_acc))}, {"per_subject_accuracy_pct", per_subject_or_null(emg_acc)},
+              {"fpr_per_min", mean_or_null(present(emg_fpr))},  {"per_subject_fpr_per_min", per_subject_or_null(emg_fpr)},
               {"paper", {{"accuracy_pct", kPaperEmgAccuracyPct}, {"fpr_per_min", kPaperEmgFprPerMin}}}};
 
   ordered_json conditions = ordered_json::object();
   ordered_json reference = ordered_json::object();
   std::string table;
   for (const SsvepCondition& cond : ssvep_conditions(sc)) {
-    std::vector<double> acc, itr;
-    for (const SubjectFigures& f : subjects) {
-      acc.push_back(f.ssvep_accuracy_pct.at(cond.name));
-      itr.push_back(ml::wolpaw_itr_bits_per_min(n_targets, acc.back() / 100.0, cond.epoch_s));
-    }
+    const auto acc = per([&](const SubjectFigures& f) { return f.ssvep_accuracy_pct.at(cond.name); });
+    const auto itr = per([&](const SubjectFigures& f) {
+      return ml::wolpaw_itr_bits_per_min(n_targets, f.ssvep_accuracy_pct.at(cond.name) / 100.0, cond.epoch_s);
+    });
     ordered_json c = {{"channels", cond.channels},
                       {"epoch_s", cond.epoch_s},
-                      {"accuracy_pct", mean(acc)},
-                      {"itr_bits_per_min", mean(itr)},
-                      {"per_subject_accuracy_pct", per_subject(acc)},
-                      {"per_subject_itr_bits_per_min", per_subject(itr)}};
+                      {"accuracy_pct", mean_or_null(present(acc))},
+                      {"itr_bits_per_min", mean_or_null(present(itr))},
+                      {"per_subject_accuracy_pct", per_subject_or_null(acc)},
+                      {"per_subject_itr_bits_per_min", per_subject_or_null(itr)}};
     std::string paper_text = "";
     for (const PaperCondition& p : kPaperTable1) {
       if (cond.name == p.name) {
@@ -296,12 +343,12 @@ ExperimentOutput run_offline_evaluation(const scenario::Scenario& sc, const Prog
         paper_text = " (paper " + format_double("%.2f", p.accuracy_pct) + " %, " + format_double("%.2f", p.itr_bits_per_min) + ")";
       }
     }
-    table += "  SSVEP " + cond.name + ": " + format_double("%.2f", mean(acc)) + " %, ITR " + format_double("%.2f", mean(itr)) + " bit/min" + paper_text;
+    table += "  SSVEP " + cond.name + ": " + text_of(c["accuracy_pct"], "%.2f") + " %, ITR " + text_of(c["itr_bits_per_min"], "%.2f") + " bit/min" +
+             paper_text;
     for (const char* method : {"msi", "cca"}) {
-      std::vector<double> r;
-      for (const SubjectFigures& f : subjects) r.push_back(f.reference_accuracy.at(method).at(cond.name));
-      reference[method][cond.name] = {{"accuracy_pct", mean(r)}, {"per_subject_accuracy_pct", per_subject(r)}};
-      table += std::string("; ") + method + " " + format_double("%.2f", mean(r)) + " %";
+      const auto r = per([&](const SubjectFigures& f) { return f.reference_accuracy.at(method).at(cond.name); });
+      reference[method][cond.name] = {{"accuracy_pct", mean_or_null(present(r))}, {"per_subject_accuracy_pct", per_subject_or_null(r)}};
+      table += std::string("; ") + method + " " + text_of(reference[method][cond.name]["accuracy_pct"], "%.2f") + " %";
     }
     table += "\n";
     conditions[cond.name] = std::move(c);
@@ -322,15 +369,17 @@ ExperimentOutput run_offline_evaluation(const scenario::Scenario& sc, const Prog
   out.trials_csv = "subject,cycle,target,eb_detected,eb_by_cwt,emg_detected";
   for (const SsvepCondition& cond : all) out.trials_csv += ",ssvep_" + cond.name;
   out.trials_csv += "\n";
-  for (const SubjectFigures& f : subjects) out.trials_csv += f.csv_rows;
+  for (const SubjectSlot& s : subjects)
+    if (s.figures) out.trials_csv += s.figures->csv_rows;
+  record_failures(out.events, kernel::Time{}, failures);
 
   out.summary = sc.name + " (ha2021/offline), seed " + std::to_string(sc.seed) + ": " +
                 count_of(static_cast<std::size_t>(sc.subjects.count), "subject", "subjects") + ", " +
-                format_double("%.1f", m["session_min"].get<double>()) + " min sessions at " + std::to_string(sc.eeg.sampling_rate) + " Hz\n" +
-                "  EB:  " + format_double("%.2f", mean(eb_acc)) + " % (paper 94.67), FPR " + format_double("%.2f", mean(eb_fpr)) +
+                text_of(m["session_min"], "%.1f") + " min sessions at " + std::to_string(sc.eeg.sampling_rate) + " Hz\n" +
+                "  EB:  " + text_of(m["eb"]["accuracy_pct"], "%.2f") + " % (paper 94.67), FPR " + text_of(m["eb"]["fpr_per_min"], "%.2f") +
                 "/min (paper 0.11); " + std::to_string(from_cwt) + " found by the CWT fallback\n" +
-                "  EMG: " + format_double("%.2f", mean(emg_acc)) + " % (paper 97.33), FPR " + format_double("%.2f", mean(emg_fpr)) +
-                "/min (paper 0.08)\n" + table;
+                "  EMG: " + text_of(m["emg"]["accuracy_pct"], "%.2f") + " % (paper 97.33), FPR " + text_of(m["emg"]["fpr_per_min"], "%.2f") +
+                "/min (paper 0.08)\n" + table + failures_text(failures);
   return out;
 }
 

@@ -3,3 +3,6 @@
 bcisim_test(bhattacharyya_cli_tests SOURCES bhattacharyya_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(bhattacharyya_cli_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(bhattacharyya_cli_tests bcisim)
+# Issue 17, numerical faults: a subject whose offline evaluation throws fails alone, with its
+# reason, and is left out of Table 2's means and the Friedman test.
+bcisim_test(bhattacharyya_offline_failures_tests SOURCES offline_failures_test.cpp LIBS bcisim_bhattacharyya)

@@ -3,3 +3,5 @@
 bcisim_test(ha2021_cli_tests SOURCES ha2021_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(ha2021_cli_tests PRIVATE BCISIM_CLI="$<TARGET_FILE:bcisim>")
 add_dependencies(ha2021_cli_tests bcisim)
+# Issue 17, numerical faults: a subject whose offline evaluation throws fails alone, with its reason.
+bcisim_test(ha2021_offline_failures_tests SOURCES offline_failures_test.cpp LIBS bcisim_ha2021)
