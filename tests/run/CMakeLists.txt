@@ -45,6 +45,8 @@ add_test(NAME comparison_table COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 
 # The real-data benchmarks of the shared brain (engine/run/realism).
 bcisim_test(realism_tests SOURCES realism_test.cpp LIBS bcisim_realism)
+# Issue 17, numerical faults: a (benchmark, subject) session whose evaluation throws fails alone.
+bcisim_test(realism_failures_tests SOURCES realism_failures_test.cpp LIBS bcisim_realism)
 
 add_subdirectory(rakshit2020)
 add_subdirectory(ha2021)

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -15,6 +16,7 @@
 #include "engine/run/csv.hpp"
 #include "engine/run/parallel.hpp"
 #include "engine/run/realism/benchmark_sessions.hpp"
+#include "engine/run/subject_failures.hpp"
 #include "engine/run/text_format.hpp"
 #include "models/decoders/cca_ssvep_decoder.hpp"
 #include "models/decoders/csp.hpp"
@@ -32,35 +34,58 @@ namespace {
 
 using nlohmann::ordered_json;
 
-// One figure of one method under one condition, per subject.
+// One figure of one method under one condition, per subject (empty where the subject's session
+// failed, issue 17).
 struct Figure {
   std::string benchmark, method, metric;
   double condition = 0;  // SSVEP window, s; 0 otherwise
-  std::vector<double> per_subject;
+  std::vector<std::optional<double>> per_subject;
 };
 
 class Figures {
  public:
+  // A session's figures: one value appended per figure.
   void add(const std::string& benchmark, const std::string& method, double condition, const std::string& metric, double value) {
-    for (Figure& f : figures_) {
-      if (f.benchmark == benchmark && f.method == method && f.condition == condition && f.metric == metric) {
-        f.per_subject.push_back(value);
-        return;
-      }
-    }
-    figures_.push_back({benchmark, method, metric, condition, {value}});
+    find_or_add(benchmark, method, condition, metric).per_subject.emplace_back(value);
+  }
+  // The merged figures: one entry per subject, empty until the subject's value is set.
+  void declare(const std::string& benchmark, const std::string& method, double condition, const std::string& metric, std::size_t subjects) {
+    find_or_add(benchmark, method, condition, metric).per_subject.resize(subjects);
+  }
+  void set(const Figure& key, std::size_t subjects, std::size_t subject, std::optional<double> value) {
+    Figure& f = find_or_add(key.benchmark, key.method, key.condition, key.metric);
+    f.per_subject.resize(subjects);
+    f.per_subject.at(subject) = value;
   }
   const std::vector<Figure>& all() const { return figures_; }
 
  private:
+  Figure& find_or_add(const std::string& benchmark, const std::string& method, double condition, const std::string& metric) {
+    for (Figure& f : figures_) {
+      if (f.benchmark == benchmark && f.method == method && f.condition == condition && f.metric == metric) return f;
+    }
+    figures_.push_back({benchmark, method, metric, condition, {}});
+    return figures_.back();
+  }
   std::vector<Figure> figures_;  // in the order first added
 };
 
+// The SSVEP methods' names, as evaluate_ssvep adds them (and declare_figures declares them).
+constexpr const char* kCca = "CCA";
+constexpr const char* kFbcca = "FBCCA";
+constexpr const char* kTrca = "TRCA (ensemble)";
+
+// The statistics of the subjects evaluated (n of them; all 0 when n is 0).
 struct Stats {
   double mean = 0, sd = 0, min = 0, max = 0;
+  std::size_t n = 0;
 };
-Stats stats_of(const std::vector<double>& v) {
+Stats stats_of(const std::vector<std::optional<double>>& values) {
   Stats s;
+  std::vector<double> v;
+  for (const std::optional<double>& x : values)
+    if (x) v.push_back(*x);
+  s.n = v.size();
   if (v.empty()) return s;
   double sum = 0;
   for (double x : v) sum += x;
@@ -173,10 +198,10 @@ void evaluate_ssvep(const BenchmarkSession& s, const scenario::realism::SsvepBen
       ++gazes;
     }
     const double n = static_cast<double>(gazes);
-    figures.add(key, "CCA", w, "accuracy_pct", 100.0 * cca_right / n);
-    figures.add(key, "FBCCA", w, "accuracy_pct", 100.0 * fbcca_right / n);
+    figures.add(key, kCca, w, "accuracy_pct", 100.0 * cca_right / n);
+    figures.add(key, kFbcca, w, "accuracy_pct", 100.0 * fbcca_right / n);
     kernel::RandomStream rng(kernel::StreamKey{.seed = sc.seed, .subject = subject, .path = "realism/" + key + "/trca"});
-    figures.add(key, "TRCA (ensemble)", w, "accuracy_pct", trca_accuracy(epochs, s.protocol, w, c.trials_per_class, rng));
+    figures.add(key, kTrca, w, "accuracy_pct", trca_accuracy(epochs, s.protocol, w, c.trials_per_class, rng));
   }
 }
 
@@ -312,6 +337,43 @@ void evaluate_folds(const BenchmarkSession& s, const std::vector<decoders::Epoch
   }
 }
 
+// The figures a benchmark's sessions give, in the order they add them, all empty: what a benchmark
+// whose every session failed reports (issue 17), so that its means are there, null.
+void declare_figures(Benchmark b, const scenario::Scenario& sc, std::size_t subjects, Figures& figures) {
+  const std::string key(to_string(b));
+  const auto ssvep = [&](const scenario::realism::SsvepBenchmarkConfig& c) {
+    for (double w : c.windows)
+      for (const char* method : {kCca, kFbcca, kTrca}) figures.declare(key, method, w, "accuracy_pct", subjects);
+  };
+  const auto folds = [&](const std::vector<NamedMethod>& methods) {
+    for (const NamedMethod& m : methods) {
+      figures.declare(key, m.name, 0, "auc_pct", subjects);
+      figures.declare(key, m.name, 0, "accuracy_pct", subjects);
+    }
+  };
+  switch (b) {
+    case Benchmark::kKalunga2016Ssvep: ssvep(sc.realism.kalunga2016_ssvep); break;
+    case Benchmark::kHa2021Ssvep: ssvep(sc.realism.ha2021_ssvep); break;
+    case Benchmark::kBnci2014001Mi: folds(mi_methods(protocol_of(b))); break;
+    case Benchmark::kBnci2014009P300: folds(p300_methods(protocol_of(b))); break;
+  }
+}
+
+// A session with a NaN or an infinity is refused (issue 17): the zero-phase band-pass would
+// spread it over the whole channel, and a decoder would score windows that hold no signal (or
+// fail deep inside, with a reason that does not say why).
+void refuse_non_finite(const BenchmarkSession& s) {
+  for (Eigen::Index c = 0; c < s.data.rows(); ++c) {
+    for (Eigen::Index t = 0; t < s.data.cols(); ++t) {
+      if (!std::isfinite(s.data(c, t))) {
+        const std::string channel =
+            static_cast<std::size_t>(c) < s.protocol.channels.size() ? s.protocol.channels[static_cast<std::size_t>(c)] : std::to_string(c);
+        throw std::invalid_argument("non-finite EEG in the recording (channel " + channel + ", sample " + std::to_string(t) + ")");
+      }
+    }
+  }
+}
+
 const PublishedAnchor* anchor_for(const Figure& f) {
   for (const PublishedAnchor& a : published_anchors()) {
     if (a.benchmark == f.benchmark && a.ours == f.method && a.condition == f.condition && a.metric == f.metric) return &a;
@@ -389,7 +451,9 @@ const std::vector<PublishedAnchor>& published_anchors() {
   return kAnchors;
 }
 
-ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Progress& progress) {
+ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Progress& progress) { return run_realism_benchmarks(sc, progress, {}); }
+
+ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Progress& progress, const BenchmarkSessionFault& fault) {
   ExperimentOutput out;
   const auto& r = sc.realism;
   std::vector<Benchmark> benchmarks;
@@ -400,10 +464,12 @@ ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Prog
 
   // Each (benchmark, subject) session on its own (streams keyed by both), on worker_threads()
   // threads, into its own slot; the slots are merged in (benchmark, subject) order, which gives
-  // the figures, their values and the draws' counts of one session after the other.
+  // the figures, their values and the draws' counts of one session after the other. A session
+  // that throws keeps only its failure (issue 17): nothing it computed before reaches the figures.
   struct SessionSlot {
     Figures figures;
     std::int64_t p300_elicited = 0, p300_missed = 0;
+    std::optional<SubjectFailure> failure;
   };
   const auto subjects = static_cast<std::int64_t>(sc.subjects.count);
   std::vector<SessionSlot> slots(benchmarks.size() * static_cast<std::size_t>(subjects));
@@ -413,46 +479,65 @@ ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Prog
         const Benchmark b = benchmarks[k / static_cast<std::size_t>(subjects)];
         const auto subject = static_cast<std::uint64_t>(k % static_cast<std::size_t>(subjects));
         SessionSlot& slot = slots[k];
-        const BenchmarkSession s = simulate_benchmark_session(sc, b, subject);
-        switch (b) {
-          case Benchmark::kKalunga2016Ssvep: evaluate_ssvep(s, r.kalunga2016_ssvep, sc, subject, slot.figures); break;
-          case Benchmark::kHa2021Ssvep: evaluate_ssvep(s, r.ha2021_ssvep, sc, subject, slot.figures); break;
-          case Benchmark::kBnci2014001Mi: {
-            const Eigen::MatrixXd pre = decoders::preprocess_offline(benchmark_spec(s.protocol), s.data, s.protocol.channels,
-                                                                     static_cast<double>(s.protocol.fs_hz));
-            evaluate_folds(s, cut_epochs(s, pre, 0.0, 4.0), mi_methods(s.protocol), r.bnci2014_001_mi.folds, sc, subject, slot.figures);
-            break;
+        try {
+          BenchmarkSession s = simulate_benchmark_session(sc, b, subject);
+          if (fault) fault(subject, s);
+          refuse_non_finite(s);
+          switch (b) {
+            case Benchmark::kKalunga2016Ssvep: evaluate_ssvep(s, r.kalunga2016_ssvep, sc, subject, slot.figures); break;
+            case Benchmark::kHa2021Ssvep: evaluate_ssvep(s, r.ha2021_ssvep, sc, subject, slot.figures); break;
+            case Benchmark::kBnci2014001Mi: {
+              const Eigen::MatrixXd pre = decoders::preprocess_offline(benchmark_spec(s.protocol), s.data, s.protocol.channels,
+                                                                       static_cast<double>(s.protocol.fs_hz));
+              evaluate_folds(s, cut_epochs(s, pre, 0.0, 4.0), mi_methods(s.protocol), r.bnci2014_001_mi.folds, sc, subject, slot.figures);
+              break;
+            }
+            case Benchmark::kBnci2014009P300: {
+              const Eigen::MatrixXd pre = decoders::preprocess_offline(benchmark_spec(s.protocol), s.data, s.protocol.channels,
+                                                                       static_cast<double>(s.protocol.fs_hz));
+              evaluate_folds(s, cut_epochs(s, pre, 0.0, 0.8), p300_methods(s.protocol), r.bnci2014_009_p300.folds, sc, subject, slot.figures);
+              slot.p300_elicited = s.p300_elicited;
+              slot.p300_missed = s.p300_missed;
+              break;
+            }
           }
-          case Benchmark::kBnci2014009P300: {
-            const Eigen::MatrixXd pre = decoders::preprocess_offline(benchmark_spec(s.protocol), s.data, s.protocol.channels,
-                                                                     static_cast<double>(s.protocol.fs_hz));
-            evaluate_folds(s, cut_epochs(s, pre, 0.0, 0.8), p300_methods(s.protocol), r.bnci2014_009_p300.folds, sc, subject, slot.figures);
-            slot.p300_elicited = s.p300_elicited;
-            slot.p300_missed = s.p300_missed;
-            break;
-          }
+        } catch (...) {
+          slot = SessionSlot{};
+          slot.failure = SubjectFailure{subject, current_failure_reason()};
         }
       },
       progress, "benchmark sessions evaluated");
   Figures figures;
   std::map<std::string, std::pair<std::int64_t, std::int64_t>> p300_draws;  // elicited, missed
+  std::map<std::string, std::vector<SubjectFailure>> failures;               // benchmark -> its failed sessions
+  const auto n_subjects = static_cast<std::size_t>(subjects);
+  std::size_t failed_of_benchmark = 0;
   for (std::size_t k = 0; k < slots.size(); ++k) {
+    const Benchmark b = benchmarks[k / n_subjects];
+    const std::size_t subject = k % n_subjects;
+    if (subject == 0) failed_of_benchmark = 0;
+    if (slots[k].failure) {
+      failures[std::string(to_string(b))].push_back(*slots[k].failure);
+      ++failed_of_benchmark;
+    }
     for (const Figure& f : slots[k].figures.all())
-      for (const double v : f.per_subject) figures.add(f.benchmark, f.method, f.condition, f.metric, v);
-    const Benchmark b = benchmarks[k / static_cast<std::size_t>(subjects)];
+      for (const std::optional<double>& v : f.per_subject) figures.set(f, n_subjects, subject, v);
     if (b == Benchmark::kBnci2014009P300) {
       auto& d = p300_draws[std::string(to_string(b))];
       d.first += slots[k].p300_elicited;
       d.second += slots[k].p300_missed;
     }
+    // The benchmark's last session: when every one failed, its figures are declared, all null.
+    if (subject + 1 == n_subjects && failed_of_benchmark == n_subjects) declare_figures(b, sc, n_subjects, figures);
   }
 
   // trials.csv: one row per subject and figure.
   std::string csv = "benchmark,method,condition_s,metric,subject,value\n";
   for (const Figure& f : figures.all()) {
     for (std::size_t i = 0; i < f.per_subject.size(); ++i) {
+      if (!f.per_subject[i]) continue;  // the subject's session failed: no row
       csv += f.benchmark + "," + csv_field(f.method) + "," + format_double("%g", f.condition) + "," + f.metric + "," + std::to_string(i) + "," +
-             format_double("%.6g", f.per_subject[i]) + "\n";
+             format_double("%.6g", *f.per_subject[i]) + "\n";
     }
   }
   out.trials_csv = std::move(csv);
@@ -484,24 +569,27 @@ ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Prog
     for (const Figure& f : figures.all()) {
       if (f.benchmark != key) continue;
       const Stats st = stats_of(f.per_subject);
+      // Over no subject (every session of the benchmark failed) the statistics are null.
+      const auto stat = [&](double v) { return st.n > 0 ? ordered_json(v) : ordered_json(nullptr); };
       ordered_json fj;
-      fj["mean"] = st.mean;
-      fj["sd"] = st.sd;
-      fj["min"] = st.min;
-      fj["max"] = st.max;
-      fj["per_subject"] = f.per_subject;
+      fj["mean"] = stat(st.mean);
+      fj["sd"] = stat(st.sd);
+      fj["min"] = stat(st.min);
+      fj["max"] = stat(st.max);
+      fj["per_subject"] = per_subject_or_null(f.per_subject);
       const PublishedAnchor* a = anchor_for(f);
       std::string published = "", diff = "";
       if (a != nullptr) {
         fj["published"] = {{"method", a->method}, {"mean", a->mean}, {"sd", a->sd}, {"low", a->low}, {"high", a->high}, {"source", a->source}};
-        fj["difference"] = st.mean - a->mean;
-        fj["verdict"] = verdict(st, *a);
+        fj["difference"] = stat(st.mean - a->mean);
+        fj["verdict"] = st.n > 0 ? ordered_json(verdict(st, *a)) : ordered_json(nullptr);
         published = published_text(*a) + " " + a->method;
-        diff = verdict(st, *a);
+        diff = st.n > 0 ? verdict(st, *a) : "no subject evaluated";
       }
       rows[f.method][f.condition > 0 ? "window_" + format_double("%g", f.condition) + "s" : std::string("all")][f.metric] = fj;
-      const std::string sim = format_double("%.1f", st.mean) + " +- " + format_double("%.1f", st.sd) + " (" + format_double("%.1f", st.min) +
-                              "-" + format_double("%.1f", st.max) + ")";
+      const std::string sim = st.n == 0 ? std::string("none")
+                                        : format_double("%.1f", st.mean) + " +- " + format_double("%.1f", st.sd) + " (" +
+                                              format_double("%.1f", st.min) + "-" + format_double("%.1f", st.max) + ")";
       std::snprintf(line, sizeof line, "  %-20s %5s %-8s %-28s %-40s %s\n", f.method.c_str(),
                     f.condition > 0 ? format_double("%g", f.condition).c_str() : "", f.metric == "auc_pct" ? "AUC %" : "acc %", sim.c_str(),
                     published.c_str(), diff.c_str());
@@ -525,12 +613,28 @@ ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Prog
     std::string cited;
     for (const std::string& s : sources) cited += (cited.empty() ? "" : "; ") + s;
     summary += "  published figures: " + cited + "\n";
+    if (const auto it = failures.find(key); it != failures.end()) {
+      summary += failures_text(it->second, key + ", ");
+      record_failures(out.events, kernel::Time{}, it->second, key);
+    }
     bj[key] = j;
   }
   out.metrics["scenario"] = sc.name;
   out.metrics["experiment"] = "realism/benchmarks";
   out.metrics["seed"] = sc.seed;
   out.metrics["subjects"] = subjects;
+  // The failed sessions, in (benchmark, subject) order, each with its benchmark (issue 17).
+  ordered_json failed = ordered_json::array();
+  for (Benchmark b : benchmarks) {
+    const std::string key(to_string(b));
+    if (const auto it = failures.find(key); it != failures.end()) {
+      for (ordered_json f : failures_json(it->second)) {
+        f["benchmark"] = key;
+        failed.push_back(std::move(f));
+      }
+    }
+  }
+  if (!failed.empty()) out.metrics["subjects_failed"] = std::move(failed);
   out.metrics["benchmarks"] = bj;
   out.summary = std::move(summary);
   return out;

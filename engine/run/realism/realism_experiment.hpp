@@ -21,11 +21,25 @@
 //    XDAWNCov + TS uses a linear SVM: the same linear model family on the same features).
 // Every subject's figures go to trials.csv; metrics.json has per benchmark, method and condition
 // the mean, SD, minimum and maximum over subjects, the published figure and the difference.
+//
+// A (benchmark, subject) session whose evaluation throws (issue 17, numerical faults: a recording
+// that is not finite, a singular covariance in CSP or xDAWN) fails alone, with its reason, and
+// the other sessions are evaluated (engine/run/subject_failures.hpp): that subject is left out of
+// the benchmark's mean, SD, minimum and maximum (null over no subject, as are the difference and
+// the verdict then), its per_subject entries of the benchmark are null, it has none of the
+// benchmark's rows in trials.csv; its P300 draws are not counted. A benchmark whose every session
+// failed still lists its figures, all null. Only then metrics.json has "subjects_failed" (each
+// {subject, reason, benchmark}), the event log an ("evaluation", "failure") event per failed
+// session (its "of" the benchmark) and the summary a "failed: <benchmark>, subject k: reason"
+// line each, under the benchmark.
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "engine/run/experiment_output.hpp"
 #include "engine/run/progress.hpp"
+#include "engine/run/realism/benchmark_sessions.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::run::realism {
@@ -45,5 +59,11 @@ struct PublishedAnchor {
 const std::vector<PublishedAnchor>& published_anchors();
 
 ExperimentOutput run_realism_benchmarks(const scenario::Scenario& scenario, const Progress& progress);
+
+// The test hook of issue 17: `fault` (when set) changes subject `subject`'s session (of the
+// benchmark session.protocol.benchmark) before any decoder sees it, for faults no scenario can
+// reach (a NaN, a duplicated channel).
+using BenchmarkSessionFault = std::function<void(std::uint64_t subject, BenchmarkSession& session)>;
+ExperimentOutput run_realism_benchmarks(const scenario::Scenario& scenario, const Progress& progress, const BenchmarkSessionFault& fault);
 
 }  // namespace bcisim::run::realism
