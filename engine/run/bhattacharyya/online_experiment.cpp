@@ -78,7 +78,7 @@ eeg::MotorImagery imagined(const person::Imagery& i) {
 }  // namespace
 
 OnlineRunResult simulate_online_run(const scenario::Scenario& sc, std::uint64_t index, int run, const dec::MiTreeDecoder* decoder,
-                                    kernel::EventLog& log) {
+                                    kernel::EventLog& log, const OnlineRunFaults& faults) {
   const auto& b = sc.bhattacharyya;
   const auto& o = b.online;
   const double fs_hz = static_cast<double>(sc.eeg.sampling_rate);
@@ -180,11 +180,14 @@ OnlineRunResult simulate_online_run(const scenario::Scenario& sc, std::uint64_t 
   const Time block = Time::from_seconds_rounded(sc.eeg.block_duration);
   const auto block_samples = static_cast<std::int64_t>(std::llround(sc.eeg.block_duration * fs_hz));
   Eigen::MatrixXd raw, filtered;
+  std::int64_t recorded = 0;  // samples so far
   if (generator) {
     raw.resize(static_cast<Eigen::Index>(sc.eeg.channels.size()), block_samples);
     filtered.resize(stream->output_channels(), block_samples);
     sim.schedule_every(block, block, kernel::Phase::eeg, [&] {
       generator->generate(block_samples, raw);
+      if (faults.eeg) faults.eeg(raw, recorded);
+      recorded += block_samples;
       stream->process(raw, filtered);
       // Keep the last `window` samples (block <= window in every shipped scenario; a longer
       // block keeps its tail).
@@ -199,7 +202,17 @@ OnlineRunResult simulate_online_run(const scenario::Scenario& sc, std::uint64_t 
     const int wanted = label_of(intention);
     int label = wanted;
     if (decoder != nullptr) {
-      label = decoder->decode(recent).label;
+      const decoders::Decision d = decoder->decode(recent);
+      if (d.rejected) {
+        // A NaN or an infinity in the window: no evidence either way, and the arm cannot be
+        // steered blind. The run fails with the reason (as an arm failure does).
+        r.decoder_failure = "non-finite EEG reached the MI decoder";
+        log.record(now, "bci", "failure", {subject_field, run_field, {"reason", r.decoder_failure}});
+        finished = true;
+        sim.stop();
+        return;
+      }
+      label = d.label;
     } else if (!oracle_rng.bernoulli(o.oracle_accuracy)) {
       // A miss: one of the six other outputs, uniformly.
       const auto other = static_cast<int>(oracle_rng.uniform_index(6));
@@ -249,7 +262,7 @@ OnlineRunResult simulate_online_run(const scenario::Scenario& sc, std::uint64_t 
   r.simulated_s = sim.now().seconds();
   r.final_setpoint = setpoint;
   if (arm) r.arm_electrical_j = arm->arm().energy().electrical_input_j - arm_start_electrical_j;
-  if (!r.arm_failure.empty()) r.success = false;
+  if (!r.arm_failure.empty() || !r.decoder_failure.empty()) r.success = false;
   if (!r.success) {
     const double left = std::hypot(target.theta_deg - setpoint.theta_deg, target.phi_deg - setpoint.phi_deg);
     const double initial = std::hypot(target.theta_deg - start.theta_deg, target.phi_deg - start.phi_deg);
@@ -296,7 +309,10 @@ double mean_of(const std::vector<double>& v) {
 
 }  // namespace
 
-ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progress) {
+ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progress) { return run_online(sc, progress, {}); }
+
+ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progress,
+                            const std::function<OnlineRunFaults(std::uint64_t subject, int run)>& faults) {
   const auto& b = sc.bhattacharyya;
   const auto& o = b.online;
   const bool oracle = o.decoder == "oracle";
@@ -307,7 +323,8 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   out.trials_csv += o.ode_arm ? ",arm_electrical_j,arm_max_error_deg,arm_status\n" : "\n";
   std::vector<double> successes, deviations, energies, arm_electrical, arm_error;
   std::int64_t decisions = 0, decisions_as_intended = 0;
-  std::int64_t failed_runs = 0;
+  std::int64_t failed_runs = 0;     // the ODE arm's
+  ordered_json run_failures = ordered_json::array();  // every failed run, whatever failed
   std::vector<std::vector<double>> times(o.target_theta.size());
   std::vector<int> runs_per_target(o.target_theta.size(), 0);
   ordered_json subjects = ordered_json::array();
@@ -319,12 +336,15 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
     int subject_hits = 0;
     for (std::int64_t run = 0; run < o.runs_per_subject; ++run) {
       report(progress, "runs", i * o.runs_per_subject + run, total);
-      const OnlineRunResult r = simulate_online_run(sc, index, static_cast<int>(run), decoder ? &*decoder : nullptr, out.events);
+      const OnlineRunResult r = simulate_online_run(sc, index, static_cast<int>(run), decoder ? &*decoder : nullptr, out.events,
+                                                    faults ? faults(index, static_cast<int>(run)) : OnlineRunFaults{});
       successes.push_back(r.success ? 100.0 : 0.0);
       subject_hits += r.success;
-      const bool failed = !r.arm_failure.empty();
-      failed_runs += failed;
-      // A failed run (the ODE arm or its controller) is not a hit, and has no deviation.
+      const std::string& failure = r.decoder_failure.empty() ? r.arm_failure : r.decoder_failure;
+      const bool failed = !failure.empty();
+      failed_runs += !r.arm_failure.empty();
+      if (failed) run_failures.push_back({{"subject", index}, {"run", run}, {"reason", failure}});
+      // A failed run (the ODE arm or its controller, the decoder) is not a hit, and has no deviation.
       if (!r.success && !failed) deviations.push_back(r.deviation_pct);
       if (r.arm_driven && !failed) {
         arm_electrical.push_back(r.arm_electrical_j);
@@ -337,13 +357,18 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
       if (r.success) times[static_cast<std::size_t>(r.target)].push_back(r.time_s);
       out.trials_csv += std::to_string(index) + "," + std::to_string(run) + "," + format_double("%g", o.target_theta[static_cast<std::size_t>(r.target)]) +
                         "," + format_double("%g", o.target_phi[static_cast<std::size_t>(r.target)]) + "," + (r.success ? "1" : "0") + "," +
-                        format_double("%.3f", r.time_s) + "," + (r.success ? std::string() : format_double("%.3f", r.deviation_pct)) + "," +
+                        format_double("%.3f", r.time_s) + "," + (r.success || failed ? std::string() : format_double("%.3f", r.deviation_pct)) + "," +
                         std::to_string(r.decisions) + "," + std::to_string(r.intended_correct) + "," + format_double("%.6f", r.energy_j_s) + "," +
                         format_double("%g", r.final_setpoint.theta_deg) + "," + format_double("%g", r.final_setpoint.phi_deg);
       if (o.ode_arm) {
-        out.trials_csv += "," + (failed ? std::string() : format_double("%.6f", r.arm_electrical_j)) + "," +
-                          (failed ? std::string() : format_double("%.4f", r.arm_max_error_deg)) + "," +
-                          (failed ? "failed: " + csv_free(r.arm_failure) : std::string("ok"));
+        // Appended piece by piece: GCC 12's false -Wrestrict on "lit" + std::string (PR105651).
+        out.trials_csv += ',';
+        if (!failed) out.trials_csv += format_double("%.6f", r.arm_electrical_j);
+        out.trials_csv += ',';
+        if (!failed) out.trials_csv += format_double("%.4f", r.arm_max_error_deg);
+        out.trials_csv += ',';
+        out.trials_csv += failed ? "failed: " : "ok";
+        if (failed) out.trials_csv += csv_free(failure);
       }
       out.trials_csv += "\n";
     }
@@ -361,6 +386,11 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   out.metrics["successful_hits_pct"] = mean_of(successes);
   out.metrics["deviation_unsuccessful_pct"] = deviations.empty() ? ordered_json() : ordered_json(mean_of(deviations));
   out.metrics["unsuccessful_runs"] = deviations.size();
+  // Only when a run failed: a sound run's keys are as before (the baselines compare each leaf).
+  if (!run_failures.empty()) {
+    out.metrics["failed_runs"] = run_failures.size();
+    out.metrics["run_failures"] = run_failures;
+  }
   if (o.ode_arm) {
     double worst = 0.0;
     for (double e : arm_error) worst = std::max(worst, e);
@@ -408,6 +438,8 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
          " per run, largest tracking error " + format_double("%.2f", out.metrics["ode_arm"]["max_tracking_error_deg"].get<double>()) + " deg, " +
          std::to_string(failed_runs) + " failed runs\n";
   }
+  for (const auto& f : run_failures)
+    t += "  failed: subject " + f["subject"].dump() + " run " + f["run"].dump() + ": " + f["reason"].get<std::string>() + "\n";
   return out;
 }
 

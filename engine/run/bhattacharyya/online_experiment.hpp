@@ -23,10 +23,16 @@
 // The arm is the planned trajectory itself (the paper's simulated arm), or with online.ode_arm
 // also the ODE arm with its CVODE motors following every planned segment on 1 ms physics events
 // (the plans keep planner.limits, so the motors can follow them); a failed arm ends the run as
-// failed with its reason, counted as no hit and left out of the deviation.
+// failed with its reason, counted as no hit and left out of the deviation. So does a decoder
+// window that holds a NaN or an infinity (issue 17's numerical faults; never in a sound run): the
+// decoder refuses it, and the run fails with "non-finite EEG reached the MI decoder". Only when a
+// run failed, metrics.json has "failed_runs" and "run_failures" ({subject, run, reason}).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+
+#include <Eigen/Dense>
 
 #include "engine/kernel/event_log.hpp"
 #include "engine/run/experiment_output.hpp"
@@ -37,7 +43,17 @@
 
 namespace bcisim::run::bhattacharyya {
 
+// Faults a test injects into a run (no scenario key reaches them).
+struct OnlineRunFaults {
+  // Sees every block of recorded EEG (recorded channels x samples, uV) before the decoder's
+  // filters do; `first_sample` is the block's first sample in the run (e.g. writes a NaN into it).
+  std::function<void(Eigen::MatrixXd& block, std::int64_t first_sample)> eeg;
+};
+
 ExperimentOutput run_online(const scenario::Scenario& scenario, const Progress& progress = {});
+// The same with `faults(subject, run)` injected into each run.
+ExperimentOutput run_online(const scenario::Scenario& scenario, const Progress& progress,
+                            const std::function<OnlineRunFaults(std::uint64_t subject, int run)>& faults);
 
 // The pieces of run_online, for benchmarks and tests.
 // The subject's decoder calibrated on its simulated training sessions (causal filters); empty
@@ -57,12 +73,13 @@ struct OnlineRunResult {
   // With online.ode_arm: the ODE arm along the planned segments.
   bool arm_driven = false;
   std::string arm_failure;          // empty unless the arm or its controller failed (the run fails)
+  std::string decoder_failure;      // empty unless the decoder refused a window (the run fails)
   double arm_electrical_j = 0.0;    // drawn by both motors over the run
   double arm_max_error_deg = 0.0;   // largest |q - q_ref| of either joint
   std::int64_t arm_saturated_ticks = 0;
 };
 // One run of `subject` on the event kernel; `decoder` null = the oracle twin. Appends to `log`.
 OnlineRunResult simulate_online_run(const scenario::Scenario& scenario, std::uint64_t subject, int run,
-                                    const decoders::bhattacharyya::MiTreeDecoder* decoder, kernel::EventLog& log);
+                                    const decoders::bhattacharyya::MiTreeDecoder* decoder, kernel::EventLog& log, const OnlineRunFaults& faults = {});
 
 }  // namespace bcisim::run::bhattacharyya

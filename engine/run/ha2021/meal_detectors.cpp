@@ -154,10 +154,14 @@ std::optional<MealDecision> MealDetectorBank::decide(MealDetector detector, int 
     return MealDecision{d.label, oracles_[i].latency_s()};
   }
   const Eigen::MatrixXd& w = streams_[i].buffer;
+  const auto decided = [&w](const decoders::Decoder& d) {
+    const decoders::Decision r = d.decode(w);
+    return MealDecision{r.label, d.processing_time_s(), r.rejected};
+  };
   switch (detector) {
-    case MealDetector::kBlink: return MealDecision{real_->blink->decode(w).label, real_->blink->processing_time_s()};
-    case MealDetector::kSsvep: return MealDecision{real_->ssvep->decode(w).label, real_->ssvep->processing_time_s()};
-    case MealDetector::kEmg: return MealDecision{real_->chew->decode(w).label, real_->chew->processing_time_s()};
+    case MealDetector::kBlink: return decided(*real_->blink);
+    case MealDetector::kSsvep: return decided(*real_->ssvep);
+    case MealDetector::kEmg: return decided(*real_->chew);
   }
   return std::nullopt;
 }

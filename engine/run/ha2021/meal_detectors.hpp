@@ -47,6 +47,9 @@ CalibratedMealDetectors calibrate_meal_detectors(const scenario::Scenario& scena
 struct MealDecision {
   int label = 0;         // blink/emg: 0 or 1; ssvep: the LED, 1-based
   double delay_s = 0.0;  // from the window's end to the delivery
+  // The window held a NaN or an infinity (never in a sound run: the simulated EEG is finite);
+  // the detector refused it (decoders::rejected_window()), so the label is no evidence.
+  bool rejected = false;
 };
 
 // The real-time system's shared band-pass (online.acquisition_band), nullopt when none.

@@ -107,7 +107,9 @@ std::string summary(const scenario::Scenario& sc, const ordered_json& t) {
 
 }  // namespace
 
-ExperimentOutput run_meal(const scenario::Scenario& sc, const Progress& progress) {
+ExperimentOutput run_meal(const scenario::Scenario& sc, const Progress& progress) { return run_meal(sc, progress, {}); }
+
+ExperimentOutput run_meal(const scenario::Scenario& sc, const Progress& progress, const std::function<MealFaults(std::uint64_t subject)>& faults) {
   ExperimentOutput out;
   const bool real = sc.ha2021.online.source == "real";
   std::string trace = "t_s,subject,meal,stage,q1_rad,q2_rad,q3_rad,q4_rad,q5_rad,q6_rad,q7_rad,v1_v,v2_v,v3_v,v4_v,v5_v,v6_v,v7_v\n";
@@ -125,7 +127,7 @@ ExperimentOutput run_meal(const scenario::Scenario& sc, const Progress& progress
       detectors = calibrate_meal_detectors(sc, index);
     }
     report(progress, "subject " + std::to_string(index) + " eating", k, sc.subjects.count);
-    const MealSession s = run_meal_session(sc, index, profile, real ? &detectors : nullptr, out.events, trace_ptr);
+    const MealSession s = run_meal_session(sc, index, profile, real ? &detectors : nullptr, out.events, trace_ptr, faults ? faults(index) : MealFaults{});
     ordered_json f = figures(s.rows, s.listening_s, s.false_activations);
     f["subject"] = index;
     per_subject.push_back(f);

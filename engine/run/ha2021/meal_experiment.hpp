@@ -7,12 +7,19 @@
 // time per meal cycle (EB detected -> ready again) and its parts (waiting, selecting, grabbing,
 // feeding, eating, returning), the spoon's distance from the mouth point, the motors' electrical
 // energy; per subject and in total. trials.csv: one row per meal.
+#include <cstdint>
+#include <functional>
+
 #include "engine/run/experiment_output.hpp"
+#include "engine/run/ha2021/meal_trial.hpp"
 #include "engine/run/progress.hpp"
 #include "engine/scenario/scenario_config.hpp"
 
 namespace bcisim::run::ha2021 {
 
 ExperimentOutput run_meal(const scenario::Scenario& scenario, const Progress& progress = {});
+// The same with faults injected into each subject's session (tests: a NaN in the EEG; no scenario
+// key reaches them): `faults(subject)`.
+ExperimentOutput run_meal(const scenario::Scenario& scenario, const Progress& progress, const std::function<MealFaults(std::uint64_t subject)>& faults);
 
 }  // namespace bcisim::run::ha2021

@@ -60,7 +60,7 @@ arm::ArmOptions meal_arm_options(const scenario::Scenario& sc) {
 class MealTrial {
  public:
   MealTrial(const scenario::Scenario& sc, std::uint64_t subject, const eeg::SubjectProfile& profile, const CalibratedMealDetectors* real,
-            kernel::EventLog& log, std::string* trace)
+            kernel::EventLog& log, std::string* trace, const MealFaults& faults)
       : sc_(sc),
         subject_(subject),
         log_(log),
@@ -69,7 +69,8 @@ class MealTrial {
                    eeg::GeneratorKey{.seed = sc.seed, .subject = subject, .trial = 1}, to_generator_options(sc.eeg)),
         person_(generator_, person_options(sc), kernel::RandomStream(kernel::StreamKey{.seed = sc.seed, .subject = subject, .path = "meal/person"})),
         bank_(sc, real),
-        oracle_rng_(kernel::StreamKey{.seed = sc.seed, .subject = subject, .path = "online/oracle"}) {
+        oracle_rng_(kernel::StreamKey{.seed = sc.seed, .subject = subject, .path = "online/oracle"}),
+        faults_(faults) {
     const arm::ArmOptions arm_options = meal_arm_options(sc);
     auto made = arm::make_arm_plant(arm_options);
     if (!made) throw std::runtime_error("caremeal arm: " + made.error);
@@ -172,6 +173,8 @@ class MealTrial {
       const std::int64_t m = std::min<std::int64_t>(n, eeg::EegGenerator::kBlockSamples);
       if (block_.cols() != m) block_.resize(generator_.channels(), m);
       generator_.generate(m, block_);
+      if (faults_.eeg) faults_.eeg(block_, eeg_samples_);
+      eeg_samples_ += m;
       bank_.push(block_);
       n -= m;
     }
@@ -187,6 +190,7 @@ class MealTrial {
       // The oracle's truth: a triple blink of his, offered once (its first whole window).
       const bool fresh = person_.blinked_triple_in(start, sim_.now()) && offered_blinks_ < person_.triple_blinks().size();
       const auto d = bank_.decide(run::ha2021::MealDetector::kBlink, fresh ? 1 : 0, oracle_rng_);
+      if (refused(d, "blink")) return;
       if (d && fresh) offered_blinks_ = person_.triple_blinks().size();
       if (!d || d->label != 1) return;
       const bool deliberate = person_.blinked_triple_in(start, sim_.now());
@@ -198,7 +202,7 @@ class MealTrial {
     } else if (stage == MealStage::kEating) {
       const int truth = person_.chewed_in(start, sim_.now(), sc_.ha2021.detectors.emg.min_active) ? 1 : 0;
       const auto d = bank_.decide(run::ha2021::MealDetector::kEmg, truth, oracle_rng_);
-      if (!d) return;
+      if (!d || refused(d, "EMG")) return;
       const bool detected = d->label == 1;
       schedule_for_stage(sim_.now() + Time::from_seconds_rounded(d->delay_s), Phase::decode, [this, detected] {
         note("bci", "emg", {{"detected", detected}});
@@ -213,11 +217,21 @@ class MealTrial {
     const Time start = sim_.now() - window_;
     const int truth = person_.gazed_led_over(start, sim_.now());
     const auto d = bank_.decide(run::ha2021::MealDetector::kSsvep, truth, oracle_rng_);
+    if (refused(d, "SSVEP")) return;
     const int led = d ? d->label - 1 : -1;
     schedule_for_stage(sim_.now() + Time::from_seconds_rounded(d ? d->delay_s : 0.0), Phase::decode, [this, led] {
       note("bci", "ssvep", {{"led", static_cast<std::int64_t>(led)}});
       command(control::ha2021::FoodChosen{led});
     });
+  }
+
+  // A window the detector refused (a NaN or an infinity in it: issue 17's numerical faults, never
+  // in a sound run) is no evidence either way, and the session cannot go on blind: the open meal
+  // fails with the reason, as paper 1's closed loop fails its trial.
+  bool refused(const std::optional<MealDecision>& d, const char* detector) {
+    if (!d || !d->rejected) return false;
+    fail(std::string("non-finite EEG reached the ") + detector + " detector", "bci");
+    return true;
   }
 
   void command(const control::ha2021::MealCommand& c) {
@@ -321,11 +335,11 @@ class MealTrial {
   }
 
   // A diverging arm or a failing solver is a failed meal with its reason, and ends the session.
-  void fail(const std::string& why) {
+  void fail(const std::string& why, std::string_view source = "arm") {
     if (failed_) return;
     failed_ = true;
     std::fill(voltages_.begin(), voltages_.end(), 0.0);
-    log_.record(sim_.now(), "arm", "failure", {subject_field(), {"reason", why}});
+    log_.record(sim_.now(), source, "failure", {subject_field(), {"reason", why}});
     if (row_open_) close_row(why);
     sim_.stop();
   }
@@ -362,13 +376,15 @@ class MealTrial {
   std::size_t offered_blinks_ = 0;
   MealSession session_;
   bool row_open_ = false, failed_ = false;
+  MealFaults faults_;
+  std::int64_t eeg_samples_ = 0;  // recorded so far
 };
 
 }  // namespace
 
 MealSession run_meal_session(const scenario::Scenario& sc, std::uint64_t subject, const eeg::SubjectProfile& profile,
-                             const CalibratedMealDetectors* real, kernel::EventLog& log, std::string* trace) {
-  MealTrial t(sc, subject, profile, real, log, trace);
+                             const CalibratedMealDetectors* real, kernel::EventLog& log, std::string* trace, const MealFaults& faults) {
+  MealTrial t(sc, subject, profile, real, log, trace, faults);
   return t.run();
 }
 

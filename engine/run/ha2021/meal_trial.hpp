@@ -5,8 +5,11 @@
 // (models/control/ha2021/meal_cycle_controller.hpp) and the Caremeal-like robot (CVODE motors and
 // ODE arms) stepped in the physics phase. One row per meal.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "eeg_synth/subject_profile.hpp"
 #include "engine/kernel/event_log.hpp"
@@ -37,9 +40,19 @@ struct MealSession {
   int deliberate_blinks = 0;
 };
 
+// Faults a test injects into a session (issue 17's numerical faults; no scenario key reaches
+// them).
+struct MealFaults {
+  // Sees every block of recorded EEG (recorded channels x samples, uV) before the detectors do;
+  // `first_sample` is the block's first sample in the session (e.g. writes a NaN into it).
+  std::function<void(Eigen::MatrixXd& block, std::int64_t first_sample)> eeg;
+};
+
 // real: the subject's calibrated detectors, or nullptr for the oracle twins. trace: trace.csv's
-// text to append to, or nullptr.
+// text to append to, or nullptr. A fault the session cannot go on from (the arm or its motors
+// failed, the controller failed, a detector met a non-finite EEG window) fails the open meal
+// with its reason and ends the session; it never throws for one.
 MealSession run_meal_session(const scenario::Scenario& scenario, std::uint64_t subject, const eeg::SubjectProfile& profile,
-                             const CalibratedMealDetectors* real, kernel::EventLog& log, std::string* trace);
+                             const CalibratedMealDetectors* real, kernel::EventLog& log, std::string* trace, const MealFaults& faults = {});
 
 }  // namespace bcisim::run::ha2021

@@ -6,3 +6,5 @@ add_dependencies(bhattacharyya_cli_tests bcisim)
 # Issue 17, numerical faults: a subject whose offline evaluation throws fails alone, with its
 # reason, and is left out of Table 2's means and the Friedman test.
 bcisim_test(bhattacharyya_offline_failures_tests SOURCES offline_failures_test.cpp LIBS bcisim_bhattacharyya)
+# Issue 17, numerical faults in the online loop: a NaN that reaches the MI decoder fails the run.
+bcisim_test(bhattacharyya_online_faults_tests SOURCES online_faults_test.cpp LIBS bcisim_bhattacharyya)
