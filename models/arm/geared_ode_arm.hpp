@@ -57,7 +57,11 @@
 // with the interpolated crossing time), a motor's CVODE failure, a non-finite ODE state, or a
 // value past a sanity bound (link speed 50 rad/s, drive torque 1e4 N·m: two orders of magnitude
 // beyond the Jaco's limits; only a diverging simulation gets there). Speed and effort limits of
-// the URDF are counted in limit_report(), not failures.
+// the URDF are counted in limit_report(), not failures. After a failure the arm is never stepped
+// again, and its observables are those at the end of the internal step that failed: a state the
+// sanity bounds caught within one step of the last sound one (a failed movement's final angle in
+// trials.csv is read there), not rolled back to the last sound one. The ODE arm undoes a step that
+// leaves a body beyond its bounds (ode_articulated_arm.cpp), so no observable is NaN.
 #include <Eigen/Geometry>
 
 #include <memory>
