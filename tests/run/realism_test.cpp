@@ -4,6 +4,8 @@
 // are measured by the full scenario (README.md, "Realism"), not asserted here.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <set>
 #include <string>
 
@@ -160,4 +162,45 @@ TEST(RealismBenchmarks, WindowsThatDoNotFitTheTrialAndNoBenchmarkAreRefused) {
   EXPECT_THROW(small({"realism.kalunga2016_ssvep.enabled=false", "realism.ha2021_ssvep.enabled=false", "realism.bnci2014_001_mi.enabled=false",
                       "realism.bnci2014_009_p300.enabled=false"}),
                scenario::ScenarioError);
+}
+
+TEST(RealismBenchmarks, SubjectsFirstPicksThePopulationsSubjects) {
+  // subjects.first = 1, count = 1 is subject 1 of the population: its figures are the second
+  // per-subject values of a run of subjects 0 and 1 (which differ from the first's), and
+  // trials.csv names it 1. On the MI benchmark, whose AUCs differ from subject to subject.
+  const std::vector<std::string> mi_only{"realism.kalunga2016_ssvep.enabled=false", "realism.ha2021_ssvep.enabled=false",
+                                         "realism.bnci2014_009_p300.enabled=false"};
+  const auto both = run::execute(registry(), small(mi_only));
+  std::vector<std::string> second = mi_only;
+  second.insert(second.end(), {"subjects.first=1", "subjects.count=1"});
+  const auto one = run::execute(registry(), small(second));
+  // figures: method -> window -> metric -> {mean, ..., per_subject}.
+  const auto& all = both.metrics["benchmarks"]["bnci2014_001_mi"]["figures"];
+  const auto& alone = one.metrics["benchmarks"]["bnci2014_001_mi"]["figures"];
+  int compared = 0, differ = 0;
+  for (const auto& [method, windows] : all.items())
+    for (const auto& [window, metrics] : windows.items())
+      for (const auto& [metric, figure] : metrics.items()) {
+        const auto& mine = alone.at(method).at(window).at(metric)["per_subject"];
+        ASSERT_EQ(mine.size(), 1u) << method << " " << window << " " << metric;
+        EXPECT_EQ(mine[0], figure["per_subject"][1]) << method << " " << window << " " << metric;
+        differ += figure["per_subject"][0] != figure["per_subject"][1];
+        ++compared;
+      }
+  EXPECT_GE(compared, 6);  // CSP + LDA, MDM, TS + LR: AUC and accuracy
+  EXPECT_GT(differ, 0);    // so that subject 0's figures could not pass for subject 1's
+  // trials.csv: benchmark,method,condition_s,metric,subject,value; every row of subject 1.
+  std::istringstream rows(one.trials_csv);
+  std::string line;
+  std::getline(rows, line);
+  int n = 0;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 6u) << line;
+    EXPECT_EQ(cells[4], "1") << line;
+    ++n;
+  }
+  EXPECT_EQ(n, compared);
 }

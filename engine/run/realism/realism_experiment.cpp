@@ -477,7 +477,8 @@ ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Prog
       slots.size(),
       [&](std::size_t k) {
         const Benchmark b = benchmarks[k / static_cast<std::size_t>(subjects)];
-        const auto subject = static_cast<std::uint64_t>(k % static_cast<std::size_t>(subjects));
+        // The population's subjects.first + position (slots and per-subject arrays are by position).
+        const auto subject = static_cast<std::uint64_t>(sc.subjects.first) + static_cast<std::uint64_t>(k % static_cast<std::size_t>(subjects));
         SessionSlot& slot = slots[k];
         try {
           BenchmarkSession s = simulate_benchmark_session(sc, b, subject);
@@ -536,7 +537,7 @@ ExperimentOutput run_realism_benchmarks(const scenario::Scenario& sc, const Prog
   for (const Figure& f : figures.all()) {
     for (std::size_t i = 0; i < f.per_subject.size(); ++i) {
       if (!f.per_subject[i]) continue;  // the subject's session failed: no row
-      csv += f.benchmark + "," + csv_field(f.method) + "," + format_double("%g", f.condition) + "," + f.metric + "," + std::to_string(i) + "," +
+      csv += f.benchmark + "," + csv_field(f.method) + "," + format_double("%g", f.condition) + "," + f.metric + "," + std::to_string(static_cast<std::uint64_t>(sc.subjects.first) + i) + "," +
              format_double("%.6g", *f.per_subject[i]) + "\n";
     }
   }
