@@ -114,19 +114,6 @@ ordered_json finite_or_null(double x) { return std::isfinite(x) ? ordered_json(x
 // A figure of the summary: the number as `format`, or "none" when no subject was evaluated.
 std::string text_of(const ordered_json& v, const char* format) { return v.is_number() ? format_double(format, v.get<double>()) : "none"; }
 
-// Features with a NaN or an infinity are refused (issue 17): the classifiers would take them in
-// without a word (a NaN distance, a NaN likelihood) and give the subject an accuracy of nothing.
-void refuse_non_finite(const TrainingFeatures& f) {
-  for (Eigen::Index i = 0; i < f.x.rows(); ++i) {
-    for (Eigen::Index j = 0; j < f.x.cols(); ++j) {
-      if (!std::isfinite(f.x(i, j))) {
-        throw std::invalid_argument("non-finite feature " + std::to_string(j) + " of window " + std::to_string(i) + " (trial " +
-                                    std::to_string(f.trial.at(static_cast<std::size_t>(i))) + ")");
-      }
-    }
-  }
-}
-
 // One subject's evaluation, kept only when it completed.
 struct SubjectScores {
   std::vector<Scores> per_classifier;  // in offline.classifiers' order

@@ -21,6 +21,7 @@
 #include "engine/run/text_format.hpp"
 #include "models/arm/bhattacharyya_2dof.hpp"
 #include "models/control/bhattacharyya/motor_imagery_commands.hpp"
+#include "engine/run/subject_failures.hpp"
 #include "models/decoders/preprocessor.hpp"
 #include "models/subject/bhattacharyya/reaching_person.hpp"
 
@@ -280,10 +281,13 @@ OnlineRunResult simulate_online_run(const scenario::Scenario& sc, std::uint64_t 
   return r;
 }
 
-std::optional<dec::MiTreeDecoder> calibrate_online_decoder(const scenario::Scenario& sc, std::uint64_t index, double* windows) {
+std::optional<dec::MiTreeDecoder> calibrate_online_decoder(const scenario::Scenario& sc, std::uint64_t index, double* windows,
+                                                           const std::function<void(TrainingFeatures&)>& fault) {
   const auto& b = sc.bhattacharyya;
   if (b.online.decoder == "oracle") return std::nullopt;
-  const TrainingFeatures f = training_features(sc, index, Filtering::kCausal);
+  TrainingFeatures f = training_features(sc, index, Filtering::kCausal);
+  if (fault) fault(f);
+  refuse_non_finite(f);
   std::optional<dec::MiTreeDecoder> decoder;
   decoder.emplace(to_tree_options(b.decoder, b.decoder.classifier), node_factory(b.decoder, b.decoder.classifier));
   decoder->fit_features(f.x, f.label);
@@ -325,6 +329,7 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   std::int64_t decisions = 0, decisions_as_intended = 0;
   std::int64_t failed_runs = 0;     // the ODE arm's
   ordered_json run_failures = ordered_json::array();  // every failed run, whatever failed
+  std::vector<std::string> calibration_failures;      // "subject <k>: <reason>", in subject order
   std::vector<std::vector<double>> times(o.target_theta.size());
   std::vector<int> runs_per_target(o.target_theta.size(), 0);
   ordered_json subjects = ordered_json::array();
@@ -332,7 +337,19 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   for (std::int64_t i = 0; i < sc.subjects.count; ++i) {
     const auto index = static_cast<std::uint64_t>(sc.subjects.first + i);
     double calibration_windows = 0;
-    const std::optional<dec::MiTreeDecoder> decoder = calibrate_online_decoder(sc, index, &calibration_windows);
+    std::optional<dec::MiTreeDecoder> decoder;
+    try {
+      decoder = calibrate_online_decoder(sc, index, &calibration_windows, faults ? faults(index, 0).calibration : nullptr);
+    } catch (...) {
+      // A decoder that cannot be calibrated on the subject's training sessions: the subject runs
+      // no run, and the next subject is calibrated as usual, as paper 1's closed loop does (issue 17).
+      const std::string reason = current_failure_reason();
+      out.events.begin_segment();
+      out.events.record(Time{}, "calibration", "failure", {{"subject", static_cast<std::int64_t>(index)}, {"reason", reason}});
+      subjects.push_back(ordered_json{{"subject", index}, {"hits", 0}, {"calibration_failed", reason}});
+      calibration_failures.push_back("subject " + std::to_string(index) + ": " + reason);
+      continue;
+    }
     int subject_hits = 0;
     for (std::int64_t run = 0; run < o.runs_per_subject; ++run) {
       report(progress, "runs", i * o.runs_per_subject + run, total);
@@ -383,7 +400,8 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
   out.metrics["decoder"] = oracle ? "oracle" : "tree:" + b.decoder.classifier;
   out.metrics["subjects"] = sc.subjects.count;
   out.metrics["runs_per_subject"] = o.runs_per_subject;
-  out.metrics["successful_hits_pct"] = mean_of(successes);
+  // Over the runs run (null when every subject's calibration failed).
+  out.metrics["successful_hits_pct"] = successes.empty() ? ordered_json() : ordered_json(mean_of(successes));
   out.metrics["deviation_unsuccessful_pct"] = deviations.empty() ? ordered_json() : ordered_json(mean_of(deviations));
   out.metrics["unsuccessful_runs"] = deviations.size();
   // Only when a run failed: a sound run's keys are as before (the baselines compare each leaf).
@@ -391,6 +409,7 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
     out.metrics["failed_runs"] = run_failures.size();
     out.metrics["run_failures"] = run_failures;
   }
+  if (!calibration_failures.empty()) out.metrics["calibrations_failed"] = calibration_failures.size();
   if (o.ode_arm) {
     double worst = 0.0;
     for (double e : arm_error) worst = std::max(worst, e);
@@ -406,7 +425,7 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
     targets.push_back(row);
   }
   out.metrics["targets"] = targets;
-  out.metrics["energy_per_run_j_s"] = mean_of(energies);
+  out.metrics["energy_per_run_j_s"] = energies.empty() ? ordered_json() : ordered_json(mean_of(energies));
   // Pooled over every decision of every run (a mean of per-run rates would weigh a one-decision
   // run like a 240-decision one, and a run ends on a correct decision when it hits).
   const double online_accuracy_pct = decisions > 0 ? 100.0 * static_cast<double>(decisions_as_intended) / static_cast<double>(decisions) : 0.0;
@@ -438,6 +457,7 @@ ExperimentOutput run_online(const scenario::Scenario& sc, const Progress& progre
          " per run, largest tracking error " + format_double("%.2f", out.metrics["ode_arm"]["max_tracking_error_deg"].get<double>()) + " deg, " +
          std::to_string(failed_runs) + " failed runs\n";
   }
+  for (const std::string& f : calibration_failures) t += "  calibration failed, no runs: " + f + "\n";
   for (const auto& f : run_failures)
     t += "  failed: subject " + f["subject"].dump() + " run " + f["run"].dump() + ": " + f["reason"].get<std::string>() + "\n";
   return out;

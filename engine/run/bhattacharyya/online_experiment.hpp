@@ -35,6 +35,7 @@
 #include <Eigen/Dense>
 
 #include "engine/kernel/event_log.hpp"
+#include "engine/run/bhattacharyya/training_features.hpp"
 #include "engine/run/experiment_output.hpp"
 #include "engine/run/progress.hpp"
 #include "engine/scenario/scenario_config.hpp"
@@ -48,6 +49,9 @@ struct OnlineRunFaults {
   // Sees every block of recorded EEG (recorded channels x samples, uV) before the decoder's
   // filters do; `first_sample` is the block's first sample in the run (e.g. writes a NaN into it).
   std::function<void(Eigen::MatrixXd& block, std::int64_t first_sample)> eeg;
+  // run_online: changes the subject's training features before its decoder is fitted (the
+  // faults of run 0 are asked for it), e.g. a NaN, so that the calibration fails.
+  std::function<void(TrainingFeatures& features)> calibration;
 };
 
 ExperimentOutput run_online(const scenario::Scenario& scenario, const Progress& progress = {});
@@ -58,8 +62,12 @@ ExperimentOutput run_online(const scenario::Scenario& scenario, const Progress& 
 // The pieces of run_online, for benchmarks and tests.
 // The subject's decoder calibrated on its simulated training sessions (causal filters); empty
 // when online.decoder is the oracle twin. *windows (if set) receives the calibration windows.
+// Throws when the decoder cannot be calibrated (features with a NaN, a classifier that refuses
+// them); run_online then fails the subject's calibration and runs none of its runs. `fault`
+// (tests) changes the features before the decoder is fitted.
 std::optional<decoders::bhattacharyya::MiTreeDecoder> calibrate_online_decoder(const scenario::Scenario& scenario, std::uint64_t subject,
-                                                                               double* windows = nullptr);
+                                                                               double* windows = nullptr,
+                                                                               const std::function<void(TrainingFeatures&)>& fault = {});
 struct OnlineRunResult {
   int target = 0;  // index into online.target_theta / target_phi
   bool success = false;

@@ -1,6 +1,8 @@
 #include "engine/run/bhattacharyya/training_features.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "engine/run/bhattacharyya/decoder_options.hpp"
 #include "engine/run/bhattacharyya/training_session.hpp"
@@ -60,6 +62,17 @@ TrainingFeatures training_features(const scenario::Scenario& sc, std::uint64_t i
   f.x.resize(static_cast<Eigen::Index>(rows.size()), features.size(static_cast<int>(b.decoder.channels.size())));
   for (std::size_t i = 0; i < rows.size(); ++i) f.x.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
   return f;
+}
+
+void refuse_non_finite(const TrainingFeatures& f) {
+  for (Eigen::Index i = 0; i < f.x.rows(); ++i) {
+    for (Eigen::Index j = 0; j < f.x.cols(); ++j) {
+      if (!std::isfinite(f.x(i, j))) {
+        throw std::invalid_argument("non-finite feature " + std::to_string(j) + " of window " + std::to_string(i) + " (trial " +
+                                    std::to_string(f.trial.at(static_cast<std::size_t>(i))) + ")");
+      }
+    }
+  }
 }
 
 }  // namespace bcisim::run::bhattacharyya

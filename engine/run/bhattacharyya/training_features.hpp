@@ -26,4 +26,9 @@ struct TrainingFeatures {
 
 TrainingFeatures training_features(const scenario::Scenario& scenario, std::uint64_t index, Filtering filtering);
 
+// Throws std::invalid_argument naming the first NaN or infinity ("non-finite feature j of window
+// i (trial t)") (issue 17): the classifiers would take it in without a word (a NaN distance, a
+// NaN likelihood) and give the subject an accuracy or a decoder of nothing.
+void refuse_non_finite(const TrainingFeatures& features);
+
 }  // namespace bcisim::run::bhattacharyya

@@ -80,8 +80,10 @@ const char* to_string(MealDetector d) {
   return "?";
 }
 
-CalibratedMealDetectors calibrate_meal_detectors(const scenario::Scenario& sc, std::uint64_t index) {
-  const OfflineRecording rec = record_offline_session(sc, index);
+CalibratedMealDetectors calibrate_meal_detectors(const scenario::Scenario& sc, std::uint64_t index,
+                                                 const std::function<void(OfflineRecording&)>& fault) {
+  OfflineRecording rec = record_offline_session(sc, index);
+  if (fault) fault(rec);
   const double window_s = sc.ha2021.online.window;
   const std::optional<dsp::Sos> acquisition = acquisition_band(sc);
   kernel::RandomStream unused(kernel::StreamKey{.path = "unused"});  // the detectors draw nothing

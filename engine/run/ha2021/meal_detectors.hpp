@@ -11,6 +11,7 @@
 // Every recorded block goes through each real detector's streaming preprocessor into its own
 // window buffer; decide() takes the window that ends at the latest sample.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@
 #include <Eigen/Dense>
 
 #include "engine/kernel/random.hpp"
+#include "engine/run/ha2021/offline_session.hpp"
 #include "engine/scenario/scenario_config.hpp"
 #include "models/decoders/ha2021/blink_detector.hpp"
 #include "models/decoders/ha2021/chew_detector.hpp"
@@ -42,7 +44,9 @@ struct CalibratedMealDetectors {
 
 // Calibrates subject `index`'s detectors on their simulated offline session (see the header).
 // Throws std::invalid_argument when a detector cannot be calibrated (no blink found, ...).
-CalibratedMealDetectors calibrate_meal_detectors(const scenario::Scenario& scenario, std::uint64_t index);
+// `fault` (tests) changes the offline recording before any detector sees it.
+CalibratedMealDetectors calibrate_meal_detectors(const scenario::Scenario& scenario, std::uint64_t index,
+                                                 const std::function<void(OfflineRecording&)>& fault = {});
 
 struct MealDecision {
   int label = 0;         // blink/emg: 0 or 1; ssvep: the LED, 1-based

@@ -8,6 +8,7 @@
 #include "eeg_synth/subject_profile.hpp"
 #include "engine/run/ha2021/meal_trial.hpp"
 #include "engine/run/scenario_mapping.hpp"
+#include "engine/run/subject_failures.hpp"
 #include "engine/run/text_format.hpp"
 
 namespace bcisim::run::ha2021 {
@@ -118,16 +119,33 @@ ExperimentOutput run_meal(const scenario::Scenario& sc, const Progress& progress
   double listening_s = 0;
   int false_activations = 0;
   ordered_json per_subject = ordered_json::array();
+  std::vector<std::string> calibration_failures;  // "subject <k>: <reason>", in subject order
   for (std::int64_t k = 0; k < sc.subjects.count; ++k) {
     const auto index = static_cast<std::uint64_t>(sc.subjects.first + k);
     const eeg::SubjectProfile profile = eeg::draw_subject(to_population_params(sc.subjects), sc.subjects.population_seed, index);
+    const MealFaults subject_faults = faults ? faults(index) : MealFaults{};
     CalibratedMealDetectors detectors;
     if (real) {
       report(progress, "calibrating subject " + std::to_string(index), k, sc.subjects.count);
-      detectors = calibrate_meal_detectors(sc, index);
+      try {
+        detectors = calibrate_meal_detectors(sc, index, subject_faults.calibration);
+      } catch (...) {
+        // A detector that cannot be calibrated on the subject's session (no blink found, a dead
+        // channel): the subject eats no meal, and the next subject is calibrated as usual, as
+        // paper 1's closed loop does (issue 17).
+        const std::string reason = current_failure_reason();
+        out.events.begin_segment();
+        out.events.record(kernel::Time{}, "calibration", "failure", {{"subject", static_cast<std::int64_t>(index)}, {"reason", reason}});
+        ordered_json f = figures({}, 0.0, 0);
+        f["subject"] = index;
+        f["calibration_failed"] = reason;
+        per_subject.push_back(f);
+        calibration_failures.push_back("subject " + std::to_string(index) + ": " + reason);
+        continue;
+      }
     }
     report(progress, "subject " + std::to_string(index) + " eating", k, sc.subjects.count);
-    const MealSession s = run_meal_session(sc, index, profile, real ? &detectors : nullptr, out.events, trace_ptr, faults ? faults(index) : MealFaults{});
+    const MealSession s = run_meal_session(sc, index, profile, real ? &detectors : nullptr, out.events, trace_ptr, subject_faults);
     ordered_json f = figures(s.rows, s.listening_s, s.false_activations);
     f["subject"] = index;
     per_subject.push_back(f);
@@ -145,6 +163,8 @@ ExperimentOutput run_meal(const scenario::Scenario& sc, const Progress& progress
   m["subjects"] = sc.subjects.count;
   m["meals_per_subject"] = sc.ha2021.meal.meals;
   m["sampling_rate_hz"] = sc.eeg.sampling_rate;
+  // Only when a calibration failed: a sound run's keys are as before (the baselines compare each leaf).
+  if (!calibration_failures.empty()) m["calibrations_failed"] = calibration_failures.size();
   m["meal"] = total;
   m["per_subject"] = per_subject;
   out.trials_csv =
@@ -153,6 +173,7 @@ ExperimentOutput run_meal(const scenario::Scenario& sc, const Progress& progress
   for (const MealRow& r : all) out.trials_csv += csv_row(r);
   if (sc.trace.enabled) out.trace_csv = trace;
   out.summary = summary(sc, total);
+  for (const std::string& f : calibration_failures) out.summary += "calibration failed, no meals: " + f + "\n";
   return out;
 }
 

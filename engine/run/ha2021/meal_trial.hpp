@@ -46,6 +46,9 @@ struct MealFaults {
   // Sees every block of recorded EEG (recorded channels x samples, uV) before the detectors do;
   // `first_sample` is the block's first sample in the session (e.g. writes a NaN into it).
   std::function<void(Eigen::MatrixXd& block, std::int64_t first_sample)> eeg;
+  // Changes the subject's offline recording before the real detectors are calibrated on it
+  // (run_meal; e.g. a dead channel, so that a calibration fails).
+  std::function<void(OfflineRecording& recording)> calibration;
 };
 
 // real: the subject's calibrated detectors, or nullptr for the oracle twins. trace: trace.csv's

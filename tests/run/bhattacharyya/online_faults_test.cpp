@@ -60,3 +60,31 @@ TEST(OnlineFaults, NonFiniteEegFailsTheRunAtTheDecoderAndTheNextRunIsAsWithoutIt
   EXPECT_FALSE(sound.metrics.contains("run_failures"));
   EXPECT_EQ(run_test::non_finite_numbers(m), 0) << m.dump(1);
 }
+
+TEST(OnlineFaults, ADecoderThatCannotBeCalibratedFailsTheSubjectWithItsReasonAndTheNextSubjectRuns) {
+  // A NaN in subject 0's training features: the decoder is refused ("non-finite feature ..."),
+  // subject 0 runs no run, subject 1 runs as in the sound run.
+  const auto sc = scenario::load_scenario(std::string(BCISIM_SOURCE_DIR) + "/scenarios/bhattacharyya_online.yaml",
+                                          {"subjects.count=2", "online.runs_per_subject=1", "online.max_duration=5"});
+  const auto sound = run::bhattacharyya::run_online(sc, {});
+  const auto out = run::bhattacharyya::run_online(sc, {}, [](std::uint64_t subject, int) {
+    run::bhattacharyya::OnlineRunFaults f;
+    if (subject == 0) f.calibration = [](run::bhattacharyya::TrainingFeatures& features) { features.x(5, 1) = std::numeric_limits<double>::quiet_NaN(); };
+    return f;
+  });
+  const auto& m = out.metrics;
+  ASSERT_TRUE(m.contains("calibrations_failed")) << m.dump(1);
+  EXPECT_EQ(m["calibrations_failed"].get<int>(), 1);
+  const std::string reason = m["per_subject"][0]["calibration_failed"].get<std::string>();
+  EXPECT_EQ(reason.rfind("non-finite feature 1 of window 5", 0), 0u) << reason;
+  EXPECT_EQ(m["per_subject"][0]["hits"].get<int>(), 0);
+  EXPECT_EQ(m["per_subject"][1], sound.metrics["per_subject"][1]);
+  ASSERT_EQ(out.events.select("failure", "calibration").size(), 1u);
+  EXPECT_NE(out.summary.find("calibration failed, no runs: subject 0: " + reason), std::string::npos) << out.summary;
+  // trials.csv: subject 1's run only, as in the sound run.
+  const auto rows = lines_of(out.trials_csv), sound_rows = lines_of(sound.trials_csv);
+  ASSERT_EQ(rows.size(), 2u) << out.trials_csv;
+  EXPECT_EQ(rows[1], sound_rows[2]);
+  EXPECT_FALSE(sound.metrics.contains("calibrations_failed"));
+  EXPECT_EQ(run_test::non_finite_numbers(m), 0) << m.dump(1);
+}

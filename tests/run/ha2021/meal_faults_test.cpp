@@ -4,6 +4,8 @@
 // ends; the next subject eats as in a run without the fault, and metrics.json holds no NaN.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -56,4 +58,39 @@ TEST(MealFaults, NonFiniteEegFailsTheOpenMealWithItsDetectorAndTheNextSubjectEat
   EXPECT_TRUE(sound.events.select("failure", "bci").empty());
   EXPECT_EQ(run_test::non_finite_numbers(m), 0) << m.dump(1);
   for (const char* bad : {"nan", "inf"}) EXPECT_EQ(out.trials_csv.find(bad), std::string::npos) << bad << "\n" << out.trials_csv;
+}
+
+TEST(MealFaults, ADetectorThatCannotBeCalibratedFailsTheSubjectWithItsReasonAndTheNextSubjectEats) {
+  // Subject 0's FPz is dead (all zeros) in the offline session his detectors are calibrated on:
+  // the blink detector finds no blink to set its thresholds from. He eats no meal; subject 1 eats
+  // as in the sound run.
+  const auto sc = meal({"subjects.count=2", "meal.meals=1"});
+  const auto sound = run::ha2021::run_meal(sc, {});
+  const auto out = run::ha2021::run_meal(sc, {}, [](std::uint64_t subject) {
+    run::ha2021::MealFaults f;
+    if (subject == 0) {
+      f.calibration = [](run::ha2021::OfflineRecording& rec) {
+        const auto row = std::find(rec.channels.begin(), rec.channels.end(), "FPz") - rec.channels.begin();
+        rec.data.row(static_cast<Eigen::Index>(row)).setZero();
+      };
+    }
+    return f;
+  });
+  const auto& m = out.metrics;
+  ASSERT_TRUE(m.contains("calibrations_failed")) << m.dump(1);
+  EXPECT_EQ(m["calibrations_failed"].get<int>(), 1);
+  const std::string reason = m["per_subject"][0]["calibration_failed"].get<std::string>();
+  std::printf("subject 0: %s\n", reason.c_str());
+  EXPECT_NE(reason.find("blink detector"), std::string::npos) << reason;
+  EXPECT_EQ(m["per_subject"][0]["meals"].get<int>(), 0);
+  EXPECT_TRUE(m["per_subject"][0]["cycle_s"].is_null());
+  EXPECT_EQ(m["per_subject"][1], sound.metrics["per_subject"][1]);
+  EXPECT_EQ(m["meal"]["meals"].get<int>(), 1);  // subject 1's
+  const auto failures = out.events.select("failure", "calibration");
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_EQ(std::get<std::string>(*failures[0]->field("reason")), reason);
+  EXPECT_NE(out.summary.find("calibration failed, no meals: subject 0: " + reason), std::string::npos) << out.summary;
+  EXPECT_EQ(out.trials_csv.find("\n0,"), std::string::npos) << out.trials_csv;  // no meal row of subject 0
+  EXPECT_FALSE(sound.metrics.contains("calibrations_failed"));
+  EXPECT_EQ(run_test::non_finite_numbers(m), 0) << m.dump(1);
 }
