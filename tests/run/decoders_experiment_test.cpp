@@ -152,10 +152,8 @@ TEST(DecodersExperiment, ASubjectWhoseDecoderCannotBeTrainedFailsForThatFamilyAn
   const auto sound = run::run_decoders_evaluation(sc, {});
   const auto out = run::run_decoders_evaluation(sc, {}, duplicate_p4_in_subject_0);
   const auto& m = out.metrics;
-  ASSERT_TRUE(m.contains("subjects_failed")) << m.dump(1);
-  ASSERT_EQ(m["subjects_failed"].size(), 1u);
-  EXPECT_EQ(m["subjects_failed"][0]["subject"].get<int>(), 0);
-  const std::string reason = m["subjects_failed"][0]["reason"].get<std::string>();
+  const std::string reason = run_test::only_failure_reason(m, 0);
+  ASSERT_FALSE(reason.empty());
   std::printf("subject 0: %s\n", reason.c_str());
   EXPECT_EQ(reason.rfind("mi decoder: ", 0), 0u) << reason;
   EXPECT_NE(reason.find("singular"), std::string::npos) << reason;

@@ -89,11 +89,9 @@ TEST(RealismFailures, AFailedSessionIsLeftOutOfItsBenchmarkOnly) {
   const run::ExperimentOutput out = run::realism::run_realism_benchmarks(sc, {}, duplicated_channel(1));
   const auto& m = out.metrics;
 
-  ASSERT_TRUE(m.contains("subjects_failed")) << m.dump(1);
-  ASSERT_EQ(m["subjects_failed"].size(), 1u);
-  EXPECT_EQ(m["subjects_failed"][0]["subject"].get<int>(), 1);
+  const std::string reason = run_test::only_failure_reason(m, 1);
+  ASSERT_FALSE(reason.empty());
   EXPECT_EQ(m["subjects_failed"][0]["benchmark"].get<std::string>(), "bnci2014_001_mi");
-  const std::string reason = m["subjects_failed"][0]["reason"].get<std::string>();
   std::printf("bnci2014_001_mi, subject 1: %s\n", reason.c_str());
   EXPECT_EQ(reason.rfind("csp: C_a + C_b is singular", 0), 0u) << reason;
 

@@ -82,10 +82,8 @@ TEST(BhattacharyyaOfflineFailures, AFailedSubjectIsLeftOutOfTheMeansAndTheFriedm
   const run::ExperimentOutput out = run::bhattacharyya::run_offline_evaluation(sc, {}, dead_features(1));
   const auto& m = out.metrics;
 
-  ASSERT_TRUE(m.contains("subjects_failed")) << m.dump(1);
-  ASSERT_EQ(m["subjects_failed"].size(), 1u);
-  EXPECT_EQ(m["subjects_failed"][0]["subject"].get<int>(), 1);
-  const std::string reason = m["subjects_failed"][0]["reason"].get<std::string>();
+  const std::string reason = run_test::only_failure_reason(m, 1);
+  ASSERT_FALSE(reason.empty());
   std::printf("subject 1: %s\n", reason.c_str());
   EXPECT_EQ(reason, "Lda: within-class scatter has rank 0");
 
@@ -129,10 +127,8 @@ TEST(BhattacharyyaOfflineFailures, NonFiniteFeaturesAreRefusedWithTheirPlace) {
     if (subject == 0) f.x(5, 1) = std::numeric_limits<double>::quiet_NaN();
   });
   const auto& m = out.metrics;
-  ASSERT_TRUE(m.contains("subjects_failed")) << m.dump(1);
-  ASSERT_EQ(m["subjects_failed"].size(), 1u);
-  EXPECT_EQ(m["subjects_failed"][0]["subject"].get<int>(), 0);
-  const std::string reason = m["subjects_failed"][0]["reason"].get<std::string>();
+  const std::string reason = run_test::only_failure_reason(m, 0);
+  ASSERT_FALSE(reason.empty());
   std::printf("subject 0: %s\n", reason.c_str());
   EXPECT_EQ(reason.rfind("non-finite feature 1 of window 5 (trial ", 0), 0u) << reason;
   EXPECT_TRUE(m["classifiers"]["lda"]["per_subject_accuracy_pct"][0].is_null());

@@ -84,10 +84,8 @@ TEST(Ha2021OfflineFailures, ADetectorThatCannotCalibrateFailsItsSubjectAndTheOth
   const run::ExperimentOutput out = run::ha2021::run_offline_evaluation(sc, {}, dead_fpz(0));
   const auto& m = out.metrics;
 
-  ASSERT_TRUE(m.contains("subjects_failed")) << m.dump(1);
-  ASSERT_EQ(m["subjects_failed"].size(), 1u);
-  EXPECT_EQ(m["subjects_failed"][0]["subject"].get<int>(), 0);
-  const std::string reason = m["subjects_failed"][0]["reason"].get<std::string>();
+  const std::string reason = run_test::only_failure_reason(m, 0);
+  ASSERT_FALSE(reason.empty());
   std::printf("subject 0: %s\n", reason.c_str());
   EXPECT_EQ(reason, "ha2021 blink detector: calibration needs epochs of label 1 (deliberate blinks) with peaks");
 
