@@ -276,3 +276,22 @@ TEST(CliEvaluate, WritesTheDecoderMetricsAndRefusesOtherExperiments) {
   EXPECT_EQ(run_cli("evaluate " + kCalibration + " --out " + (s.dir() / "x").string()).exit_code, 2);
   EXPECT_FALSE(fs::exists(s.dir() / "x"));
 }
+
+TEST(CliEvaluate, SubjectsThatCannotBeEvaluatedAreResultsNotAFailedRun) {
+  // Recorded on the MI decoder's six electrodes only, the common average reference leaves them
+  // rank-deficient and no subject's CSP trains (issue 17): evaluate still completes (exit 0),
+  // writes its files, and says which subjects failed and why, on stdout and in metrics.json.
+  Scratch s("evaluate_failed_subjects");
+  const std::string file = std::string(BCISIM_SOURCE_DIR) + "/scenarios/rakshit2020_decoders.yaml";
+  const Result r = run_cli("evaluate " + file +
+                           " --set subjects.count=2 --set calibration.repetitions=7 --set evaluation.k_folds=0"
+                           " --set evaluation.compare_classifiers=false --set evaluation.compare_csp=false --set evaluation.compare_reference=false"
+                           " --set evaluation.decoders=[mi] --set 'eeg.channels=[C3, C4, Cz, P3, P4, Pz]' --out " + (s.dir() / "o").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("  failed: subject 0: mi decoder: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  failed: subject 1: mi decoder: "), std::string::npos) << r.output;
+  const std::string metrics = slurp(s.dir() / "o" / "metrics.json");
+  EXPECT_NE(metrics.find("\"subjects_failed\""), std::string::npos) << metrics;
+  EXPECT_TRUE(fs::exists(s.dir() / "o" / "events.jsonl"));
+  EXPECT_FALSE(fs::exists(s.dir() / "o.partial"));
+}
